@@ -1,0 +1,1 @@
+"""Statistics: distance correlation, quintic fit, GPR, KL divergence."""

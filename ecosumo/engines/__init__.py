@@ -1,0 +1,1 @@
+"""Engines: SUMO (engine of record) and a vectorised re-implementation of its IDM."""

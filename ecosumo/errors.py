@@ -1,0 +1,18 @@
+"""The one exception type users see. The CLI prints its message and exits non-zero."""
+
+
+class EcosumoError(Exception):
+    """Bad input or an impossible request: the message names the file/key and the fix."""
+
+
+class InputError(EcosumoError):
+    """A file or value that cannot be used, with where (file, line, key) and what to do."""
+
+    def __init__(self, where: str, problem: str, fix: str | None = None) -> None:
+        message = f"{where}: {problem}"
+        if fix:
+            message += f" ({fix})"
+        super().__init__(message)
+        self.where = where
+        self.problem = problem
+        self.fix = fix

@@ -1,0 +1,5 @@
+"""Leader traces: readers, cleaning, resampling."""
+
+from ecosumo.traces.trace import Trace
+
+__all__ = ["Trace"]
