@@ -6,6 +6,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ecosumo.errors import EcosumoError
+from ecosumo.traces.trace import Trace
+
 #: SUMO's default vehicle length [m] (the leader's length enters the bumper-to-bumper gap).
 LEADER_LENGTH_M = 5.0
 FOLLOWER_LENGTH_M = 5.0
@@ -97,3 +100,49 @@ class Trajectories:
     @property
     def n_steps(self) -> int:
         return int(self.time_s.size)
+
+
+def leader_schedule(trace: Trace, config: EngineConfig) -> np.ndarray:
+    """Leader speed for every row of the simulation [m/s]: the trace, then ``settle_s`` at rest."""
+    if not trace.is_uniform or abs(trace.step_s - config.step_s) > 1e-9:
+        raise EcosumoError(
+            f"trace {trace.name!r} is not on the simulation grid (step {trace.step_s:g} s, "
+            f"want {config.step_s:g} s): resample it with ecosumo.traces.resample first")
+    if trace.speed_m_s[0] != 0.0 or trace.speed_m_s[-1] != 0.0:
+        raise EcosumoError(f"trace {trace.name!r} must start and end at rest "
+                           "(use ecosumo.traces.clean.ensure_rest_at_ends)")
+    n_settle = int(round(config.settle_s / config.step_s))
+    return np.concatenate([trace.speed_m_s, np.zeros(n_settle)])
+
+
+def follower_depart_pos(s0_m: float) -> float:
+    """Lane position of a follower at rest s0 behind the leader (Algorithm 1, line 3).
+
+    SUMO inserts a vehicle only if leader back - position - minGap >= 0 in floating point; the
+    plain difference can round 1 ulp short, so step down by ulps (at most 1e-14 m) until it holds.
+    """
+    back = LEADER_DEPART_POS_M - LEADER_LENGTH_M
+    pos = back - s0_m
+    while back - pos - s0_m < 0.0:
+        pos = float(np.nextafter(pos, -np.inf))
+    return pos
+
+
+def assemble(schedule: np.ndarray, leader_pos: np.ndarray, speed: np.ndarray, pos: np.ndarray,
+             collisions: np.ndarray, drivers: Drivers, config: EngineConfig, *,
+             engine: str) -> Trajectories:
+    """Derived arrays shared by the engines: gap, acceleration, emergency brakings, minimum gap."""
+    dt = config.step_s
+    gap = leader_pos[None, :] - LEADER_LENGTH_M - pos
+    accel = np.zeros_like(speed)
+    np.subtract(speed[:, 1:], speed[:, :-1], out=accel[:, 1:])
+    accel[:, 1:] /= dt
+    emergency = np.maximum(config.emergency_decel_m_s2, drivers.b_m_s2)
+    at_limit = accel <= -(emergency[:, None] - 1e-6)
+    onsets = at_limit[:, 1:] & ~at_limit[:, :-1]
+    brakings = onsets.sum(axis=1) + at_limit[:, 0]
+    time_s = np.arange(schedule.size) * dt
+    return Trajectories(time_s=time_s, leader_speed_m_s=schedule, leader_position_m=leader_pos,
+                        speed_m_s=speed, position_m=pos, gap_m=gap, accel_m_s2=accel,
+                        collisions=collisions, emergency_brakings=brakings.astype(np.int64),
+                        min_gap_m=gap.min(axis=1), drivers=drivers, engine=engine)
