@@ -143,7 +143,10 @@ def build_corridor_network(trace: Trace, n_edges: int, *, start_offset_m: float 
         if proc.returncode != 0:
             raise EcosumoError(f"netconvert failed building {path.name}: {proc.stderr.strip()[-2000:]}")
         _strip_volatile_header(out)
-        shutil.move(out, path)
+        # Copy next to the target, then rename: a concurrent reader never sees half a file.
+        partial = path.with_name(f".{path.name}.{os.getpid()}.part")
+        shutil.copyfile(out, partial)
+        os.replace(partial, path)
     return CorridorNetwork(path, n_edges, length_m)
 
 

@@ -1,0 +1,509 @@
+"""Gaussian process regression of trip fuel on driving-preference parameters, Eqs. (11)-(21).
+
+Model (Ma & Wang, Sec. III C)::
+
+    y = h(x)^T beta + g(x),   g ~ GP(0, k),   y_i observed with noise variance sigma^2   (11)-(14)
+    k(x, x') = sigma_f^2 (1 + sqrt5 r / l + 5 r^2 / (3 l^2)) exp(-sqrt5 r / l)            (16)
+
+with beta, the kernel hyperparameters theta = (sigma_f, l) and sigma chosen together by maximum
+marginal likelihood, Eqs. (18)-(19), and predictions by Eq. (21).
+
+Implementation
+--------------
+* Kernel: scikit-learn ``ConstantKernel(sigma_f^2) * Matern(l, nu=2.5) + WhiteKernel(sigma^2)``;
+  isotropic (one length scale, Eq. (16)) by default, ARD (one length scale per input) on request.
+* Basis h(x): scikit-learn has no explicit basis, so beta is profiled out. For fixed hyperparameters
+  the maximiser of Eq. (19) over beta is the generalised-least-squares estimate
+  ``beta_hat = (H^T Ky^-1 H)^-1 H^T Ky^-1 y`` with ``Ky = K + sigma^2 I``; the profiled
+  log-likelihood ``L(theta) = log P(Y | X, beta_hat(theta), theta)`` is maximised over theta with
+  L-BFGS-B. Because d log P / d beta = 0 at beta_hat, the gradient of the profiled likelihood is the
+  ordinary GP gradient with the residual ``y - H beta_hat`` (envelope theorem), computed from
+  scikit-learn's kernel gradients. The joint maximiser (beta_hat, theta_hat) is the one of Eq. (18)
+  (maximum likelihood, not REML). This is what MATLAB's ``fitrgp`` (FitMethod "exact") does.
+* Standardisation: inputs are standardised with the training mean and standard deviation of each
+  column, and y with its training mean and standard deviation, before fitting; length scales are
+  therefore in standard deviations of the inputs. Reported sigma_f, sigma and beta are converted
+  back to the units of y (L) and of the inputs. With ``basis="none"`` the prior mean is the training
+  mean of y (as scikit-learn's ``normalize_y=True``); with "constant" or "linear" the centring is
+  absorbed exactly by beta.
+* Predictive standard deviation (``predict(..., return_std=True)``) is that of the latent g at x,
+  with beta treated as known (as in Eq. (21)); it excludes the observation noise sigma.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.linalg import cho_solve, cholesky, lapack, solve_triangular
+from scipy.optimize import minimize
+from scipy.spatial.distance import cdist
+from sklearn.gaussian_process.kernels import ConstantKernel, Kernel, Matern, WhiteKernel
+from sklearn.model_selection import KFold
+from threadpoolctl import threadpool_limits
+
+from ecosumo.errors import InputError
+
+#: Basis functions h(x) of Eq. (11): none, h = 1, or h = (1, x).
+BASES = ("none", "constant", "linear")
+#: Bounds on the hyperparameters in standardised units (sigma_f^2, length scale, noise variance).
+SIGNAL_VARIANCE_BOUNDS = (1e-4, 1e4)
+LENGTH_SCALE_BOUNDS = (1e-2, 1e3)
+NOISE_VARIANCE_BOUNDS = (1e-8, 1e1)
+#: Added to the diagonal of Ky before the Cholesky factorisation (as scikit-learn's alpha).
+JITTER = 1e-10
+SQRT5 = np.sqrt(5.0)
+
+
+def basis_matrix(x_std: np.ndarray, basis: str) -> np.ndarray:
+    """H of Eq. (15): rows h(x_i)^T for standardised inputs.
+
+    Parameters
+    ----------
+    x_std : ndarray, shape (n, d)
+        Standardised inputs.
+    basis : {"none", "constant", "linear"}
+        h(x) = () , (1,) or (1, x_1, ..., x_d).
+
+    Returns
+    -------
+    ndarray, shape (n, m)
+        m = 0, 1 or d + 1.
+    """
+    n = x_std.shape[0]
+    if basis == "none":
+        return np.empty((n, 0))
+    if basis == "constant":
+        return np.ones((n, 1))
+    if basis == "linear":
+        return np.column_stack([np.ones(n), x_std])
+    raise InputError("gpr: basis", f"unknown basis {basis!r}", f"use one of {BASES}")
+
+
+def make_kernel(n_inputs: int, *, ard: bool = False) -> Kernel:
+    """Matern 5/2 kernel of Eq. (16) plus the noise term, in standardised units.
+
+    Parameters
+    ----------
+    n_inputs : int
+        Number of input columns d.
+    ard : bool
+        False: one length scale (Eq. (16)); True: one per input.
+
+    Returns
+    -------
+    sklearn Kernel
+        ``ConstantKernel(1) * Matern(1, nu=2.5) + WhiteKernel(0.1)`` with this module's bounds.
+    """
+    length_scale = np.ones(n_inputs) if ard else 1.0
+    signal = ConstantKernel(1.0, constant_value_bounds=SIGNAL_VARIANCE_BOUNDS) * Matern(
+        length_scale=length_scale, length_scale_bounds=LENGTH_SCALE_BOUNDS, nu=2.5)  # Eq. (16)
+    return signal + WhiteKernel(0.1, noise_level_bounds=NOISE_VARIANCE_BOUNDS)  # sigma^2 I, Eq. (14)
+
+
+class _Matern52Terms:
+    """Fast K(theta) and dK/dtheta for ``make_kernel`` (same theta layout as scikit-learn).
+
+    The squared distances do not depend on theta, so they are computed once per fit; each
+    likelihood evaluation then costs one exp over the n x n matrix instead of scikit-learn's
+    generic kernel gradient (~8x faster at n = 1,000). Tested against scikit-learn's kernel.
+    """
+
+    def __init__(self, x_std: np.ndarray, ard: bool) -> None:
+        self.ard = ard
+        if ard:  # per-input squared differences, shape (d, n, n)
+            self.sq = (x_std.T[:, :, None] - x_std.T[:, None, :]) ** 2
+        else:
+            self.dist = cdist(x_std, x_std)  # r of Eq. (16)
+
+    def __call__(self, theta: np.ndarray, eval_gradient: bool):
+        """Return (Ky without jitter, [dK/dtheta_k for the signal parameters], noise variance)."""
+        signal_var = np.exp(theta[0])
+        length = np.exp(theta[1:-1])
+        noise_var = np.exp(theta[-1])
+        if self.ard:
+            scaled = self.sq / (length[:, None, None] ** 2)
+            u = np.sqrt(scaled.sum(axis=0))
+        else:
+            u = self.dist / length[0]  # r / sigma_l of Eq. (16)
+        su = SQRT5 * u
+        e = np.exp(-su)
+        k_signal = signal_var * (1.0 + su + su * su / 3.0) * e  # Eq. (16)
+        grads = None
+        if eval_gradient:
+            common = signal_var * (5.0 / 3.0) * (1.0 + su) * e  # dK/du * (-u), see docs/statistics.md
+            if self.ard:
+                grads = [k_signal] + [common * scaled[j] for j in range(scaled.shape[0])]
+            else:
+                grads = [k_signal, common * u * u]
+        k_mat = k_signal.copy() if eval_gradient else k_signal  # grads[0] is k_signal itself
+        k_mat[np.diag_indices_from(k_mat)] += noise_var  # K + sigma^2 I, Eq. (19)
+        return k_mat, grads, noise_var
+
+
+@dataclass(frozen=True, eq=False)
+class _Posterior:
+    lml: float
+    grad: np.ndarray | None
+    chol: np.ndarray
+    beta: np.ndarray
+    alpha: np.ndarray
+
+
+def _posterior(k_mat: np.ndarray, grads: list | None, noise_var: float, y_std: np.ndarray,
+               h: np.ndarray) -> _Posterior | None:
+    """Profiled Eq. (19) for Ky = k_mat; None if Ky is not positive definite.
+
+    ``grads`` are dKy/dtheta_k of the signal hyperparameters; the noise gradient
+    (dKy/dlog sigma^2 = sigma^2 I) is added last, so the result follows scikit-learn's theta order.
+    """
+    k_mat[np.diag_indices_from(k_mat)] += JITTER
+    try:
+        chol = cholesky(k_mat, lower=True, check_finite=False)
+    except np.linalg.LinAlgError:
+        return None
+    if h.shape[1]:
+        ki_h = cho_solve((chol, True), h, check_finite=False)
+        beta = np.linalg.solve(h.T @ ki_h, ki_h.T @ y_std)  # GLS beta_hat maximises Eq. (19)
+        resid = y_std - h @ beta
+    else:
+        beta = np.empty(0)
+        resid = y_std
+    alpha = cho_solve((chol, True), resid, check_finite=False)
+    n = y_std.size
+    lml = (-0.5 * resid @ alpha - np.log(np.diag(chol)).sum()
+           - 0.5 * n * np.log(2.0 * np.pi))  # Eq. (19) at beta_hat
+    grad = None
+    if grads is not None:
+        # d lml / d theta_k = 0.5 (alpha^T G_k alpha - tr(Ky^-1 G_k)); beta_hat is stationary
+        # (envelope theorem), so no d beta_hat / d theta term.
+        k_inv_raw, info = lapack.dpotri(chol, lower=1)
+        if info != 0:
+            return None
+        k_inv_lower = np.tril(k_inv_raw)  # dpotri fills the lower triangle only
+        k_inv_diag = np.diag(k_inv_lower)
+
+        def trace_k_inv_times(g: np.ndarray) -> float:  # tr(Ky^-1 G) for symmetric G
+            return 2.0 * np.vdot(k_inv_lower, g) - k_inv_diag @ np.diag(g)
+
+        grad = np.array([0.5 * (alpha @ (g @ alpha) - trace_k_inv_times(g)) for g in grads]
+                        + [0.5 * noise_var * (alpha @ alpha - k_inv_diag.sum())])
+    return _Posterior(lml=float(lml), grad=grad, chol=chol, beta=beta, alpha=alpha)
+
+
+def profiled_log_marginal_likelihood(kernel: Kernel, x_std: np.ndarray, y_std: np.ndarray,
+                                     basis: str = "linear") -> tuple[float, np.ndarray]:
+    """Eq. (19) maximised over beta, at the kernel's current hyperparameters (standardised data).
+
+    Returns
+    -------
+    lml : float
+        Log marginal likelihood of ``y_std`` at beta_hat (``-inf`` if Ky is singular).
+    beta_hat : ndarray, shape (m,)
+        GLS coefficients of the basis.
+    """
+    x_std = _as_matrix(x_std, None, "profiled_log_marginal_likelihood: x_std")
+    h = basis_matrix(x_std, basis)
+    # scikit-learn's own kernel matrix (WhiteKernel puts sigma^2 on the diagonal): the reference
+    # against which the fast path used by fit_gpr is tested.
+    post = _posterior(kernel(x_std), None, 0.0, np.asarray(y_std, float), h)
+    if post is None:
+        return -np.inf, np.full(h.shape[1], np.nan)
+    return post.lml, post.beta
+
+
+@dataclass(frozen=True, eq=False)
+class GPRModel:
+    """A fitted GPR (Eqs. (11)-(21)).
+
+    Attributes
+    ----------
+    basis : str
+        "none", "constant" or "linear".
+    ard : bool
+        True if one length scale per input.
+    kernel : sklearn Kernel
+        Fitted kernel in standardised units (``k1`` signal, ``k2`` noise).
+    sigma_f : float
+        Signal standard deviation of Eq. (16), in the units of y [L].
+    length_scale : ndarray, shape (1,) or (d,)
+        Length scale(s) of Eq. (16) in standard deviations of the inputs [-].
+    sigma_noise : float
+        Noise standard deviation sigma of Eq. (14), in the units of y [L].
+    beta : ndarray, shape (m,)
+        Basis coefficients in original units: (intercept [L], slope per input unit [L/unit]...)
+        for "linear", (intercept,) for "constant", empty for "none".
+    beta_standardized : ndarray, shape (m,)
+        The same in standardised units (as estimated).
+    log_marginal_likelihood : float
+        Eq. (19) at the optimum, for y in its original units.
+    x_mean, x_scale : ndarray, shape (d,)
+        Input standardisation (training mean and standard deviation).
+    y_mean, y_scale : float
+        Output standardisation.
+    fit_time_s : float
+        Wall time of the fit [s].
+    feature_names : tuple of str
+        Input column names (may be empty).
+    """
+
+    basis: str
+    ard: bool
+    kernel: Kernel
+    sigma_f: float
+    length_scale: np.ndarray
+    sigma_noise: float
+    beta: np.ndarray
+    beta_standardized: np.ndarray
+    log_marginal_likelihood: float
+    x_mean: np.ndarray
+    x_scale: np.ndarray
+    y_mean: float
+    y_scale: float
+    fit_time_s: float
+    feature_names: tuple[str, ...]
+    _x_train_std: np.ndarray
+    _chol: np.ndarray
+    _alpha: np.ndarray
+
+    def predict(self, x, return_std: bool = False):
+        """Eq. (21): ``h(x)^T beta + K(x, X) (K + sigma^2 I)^-1 (Y - H beta)``.
+
+        Parameters
+        ----------
+        x : array_like, shape (n_new, d) or (n_new,) for d = 1
+            Inputs in original units, columns as in the fit.
+        return_std : bool
+            Also return the latent standard deviation (beta known, noise excluded) [L].
+
+        Returns
+        -------
+        mean : ndarray, shape (n_new,) [L]
+        std : ndarray, shape (n_new,) [L]
+            Only if ``return_std``.
+        """
+        x_std = (_as_matrix(x, self.x_mean.size, "GPRModel.predict: x") - self.x_mean) / self.x_scale
+        h = basis_matrix(x_std, self.basis)
+        k_star = self.kernel.k1(x_std, self._x_train_std)
+        mean_std = h @ self.beta_standardized + k_star @ self._alpha  # Eq. (21)
+        mean = self.y_mean + self.y_scale * mean_std
+        if not return_std:
+            return mean
+        v = solve_triangular(self._chol, k_star.T, lower=True, check_finite=False)
+        var_std = self.kernel.k1.diag(x_std) - np.einsum("ij,ij->j", v, v)
+        return mean, self.y_scale * np.sqrt(np.clip(var_std, 0.0, None))
+
+
+def _as_matrix(x, n_cols: int | None, where: str) -> np.ndarray:
+    arr = np.asarray(x, dtype=float)
+    if arr.ndim == 1:
+        arr = arr[:, None]
+    if arr.ndim != 2 or (n_cols is not None and arr.shape[1] != n_cols):
+        raise InputError(where, f"shape {np.shape(x)}",
+                         f"give an (n, {n_cols or 'd'}) array, one column per input parameter")
+    if not np.all(np.isfinite(arr)):
+        raise InputError(where, "non-finite inputs", "drop drivers with missing values")
+    return arr
+
+
+def fit_gpr(x, y, *, basis: str = "linear", ard: bool = False, n_restarts: int = 0,
+            seed: int = 0, feature_names: Sequence[str] = (),
+            blas_threads: int | None = 1) -> GPRModel:
+    """Fit Eqs. (11)-(19) by maximum (profiled) marginal likelihood.
+
+    Parameters
+    ----------
+    x : array_like, shape (n, d) or (n,)
+        Inputs (the driving-preference parameters with p < 0.05, see ``select_features``).
+    y : array_like, shape (n,) [L]
+        Trip fuel.
+    basis : {"none", "constant", "linear"}
+        h(x) of Eq. (11). The paper does not say which; "linear" is our default (MATLAB
+        ``fitrgp``'s default is "constant").
+    ard : bool
+        One length scale per input instead of the isotropic Eq. (16).
+    n_restarts : int
+        Extra L-BFGS-B starts from log-uniform random hyperparameters within the bounds. The
+        first start is always sigma_f^2 = 1, l = 1, sigma^2 = 0.1 in standardised units; the
+        default of no extra start is MATLAB ``fitrgp``'s single optimisation.
+    seed : int
+        Seed of the restart points.
+    feature_names : sequence of str
+        Optional names of the input columns (kept on the model).
+    blas_threads : int or None
+        BLAS threads during the fit (``threadpoolctl``). One thread is the default because the
+        n x n factorisations at n <= a few thousand are faster single-threaded on a shared
+        machine (n = 1,000: 1.1-1.3 s with 1 thread vs 2.0-2.3 s with 2 on our 2-core box) and
+        because Monte Carlo workers run in parallel; None leaves the BLAS setting alone.
+
+    Returns
+    -------
+    GPRModel
+    """
+    with threadpool_limits(limits=blas_threads, user_api="blas"):
+        return _fit_gpr(x, y, basis=basis, ard=ard, n_restarts=n_restarts, seed=seed,
+                        feature_names=feature_names)
+
+
+def _fit_gpr(x, y, *, basis: str, ard: bool, n_restarts: int, seed: int,
+             feature_names: Sequence[str]) -> GPRModel:
+    t0 = time.perf_counter()
+    x_arr = _as_matrix(x, None, "fit_gpr: x")
+    y_arr = np.asarray(y, dtype=float)
+    if y_arr.shape != (x_arr.shape[0],) or not np.all(np.isfinite(y_arr)):
+        raise InputError("fit_gpr: y", f"shape {y_arr.shape} for {x_arr.shape[0]} inputs, or "
+                         "non-finite values", "give one finite trip fuel per driver")
+    if basis not in BASES:
+        raise InputError("fit_gpr: basis", f"unknown basis {basis!r}", f"use one of {BASES}")
+    n, d = x_arr.shape
+    m = basis_matrix(x_arr[:1], basis).shape[1]
+    if n < m + 2:
+        raise InputError("fit_gpr", f"{n} samples for a basis of {m} functions",
+                         "give more drivers")
+    x_mean, x_scale = x_arr.mean(axis=0), x_arr.std(axis=0)
+    if np.any(x_scale == 0):
+        raise InputError("fit_gpr: x", f"constant input column(s) {np.flatnonzero(x_scale == 0)}",
+                         "drop inputs that do not vary")
+    y_mean, y_scale = float(y_arr.mean()), float(y_arr.std())
+    if y_scale == 0:
+        raise InputError("fit_gpr: y", "all fuel values are equal", "nothing to regress")
+    x_std = (x_arr - x_mean) / x_scale  # standardised inputs
+    y_std = (y_arr - y_mean) / y_scale
+    h = basis_matrix(x_std, basis)
+    kernel0 = make_kernel(d, ard=ard)
+    bounds = kernel0.bounds
+
+    terms = _Matern52Terms(x_std, ard)
+
+    def objective(theta: np.ndarray) -> tuple[float, np.ndarray]:
+        post = _posterior(*terms(theta, eval_gradient=True), y_std, h)
+        if post is None:
+            return 1e25, np.zeros_like(theta)
+        return -post.lml, -post.grad
+
+    rng = np.random.default_rng(seed)
+    starts = [kernel0.theta] + [rng.uniform(bounds[:, 0], bounds[:, 1])
+                                for _ in range(int(n_restarts))]
+    best = None
+    for theta0 in starts:
+        res = minimize(objective, theta0, jac=True, method="L-BFGS-B", bounds=bounds)  # Eq. (18)
+        if best is None or res.fun < best.fun:
+            best = res
+    kernel = kernel0.clone_with_theta(best.x)
+    post = _posterior(*terms(best.x, eval_gradient=False), y_std, h)
+    if post is None:
+        raise InputError("fit_gpr", "covariance matrix not positive definite at the optimum",
+                         "remove duplicated drivers or raise the noise bound")
+
+    beta_std = post.beta
+    if basis == "linear":
+        slopes = y_scale * beta_std[1:] / x_scale
+        intercept = y_mean + y_scale * beta_std[0] - slopes @ x_mean
+        beta = np.concatenate([[intercept], slopes])
+    elif basis == "constant":
+        beta = np.array([y_mean + y_scale * beta_std[0]])
+    else:
+        beta = np.empty(0)
+    return GPRModel(
+        basis=basis,
+        ard=ard,
+        kernel=kernel,
+        sigma_f=float(y_scale * np.sqrt(kernel.k1.k1.constant_value)),
+        length_scale=np.atleast_1d(np.asarray(kernel.k1.k2.length_scale, dtype=float)),
+        sigma_noise=float(y_scale * np.sqrt(kernel.k2.noise_level)),
+        beta=beta,
+        beta_standardized=beta_std,
+        log_marginal_likelihood=post.lml - n * np.log(y_scale),  # change of variables y -> y_std
+        x_mean=x_mean,
+        x_scale=x_scale,
+        y_mean=y_mean,
+        y_scale=y_scale,
+        fit_time_s=time.perf_counter() - t0,
+        feature_names=tuple(feature_names),
+        _x_train_std=x_std,
+        _chol=post.chol,
+        _alpha=post.alpha,
+    )
+
+
+def _r2(y: np.ndarray, pred: np.ndarray) -> float:
+    sst = float(np.sum((y - y.mean()) ** 2))
+    return 1.0 - float(np.sum((y - pred) ** 2)) / sst if sst > 0 else float("nan")
+
+
+def cross_validate_gpr(x, y, *, folds: int = 5, seed: int = 0, **fit_kwargs) -> dict:
+    """Table 5: k-fold cross-validated R^2 and RMSE of :func:`fit_gpr`.
+
+    Parameters
+    ----------
+    x : array_like, shape (n, d) or (n,)
+        Inputs.
+    y : array_like, shape (n,) [L]
+        Trip fuel.
+    folds : int
+        Number of folds (5 in the paper).
+    seed : int
+        Seed of the shuffled fold assignment (``sklearn.model_selection.KFold``); also passed to
+        ``fit_gpr`` as the restart seed unless ``fit_kwargs`` has one.
+    **fit_kwargs
+        Passed to :func:`fit_gpr` (basis, ard, n_restarts...).
+
+    Returns
+    -------
+    dict
+        ``r2`` and ``rmse_l``: over the pooled out-of-fold predictions; ``fold_r2``,
+        ``fold_rmse_l``, ``fold_sizes``, ``fold_fit_time_s``: per fold; ``predictions``: the
+        out-of-fold prediction of every sample [L]; ``folds`` and ``seed``.
+    """
+    x_arr = _as_matrix(x, None, "cross_validate_gpr: x")
+    y_arr = np.asarray(y, dtype=float)
+    if y_arr.shape != (x_arr.shape[0],):
+        raise InputError("cross_validate_gpr: y", f"shape {y_arr.shape}",
+                         "give one trip fuel per row of x")
+    if not 2 <= int(folds) <= x_arr.shape[0]:
+        raise InputError("cross_validate_gpr: folds", f"got {folds}",
+                         "use between 2 and the number of samples")
+    fit_kwargs.setdefault("seed", seed)
+    pred = np.empty_like(y_arr)
+    fold_r2, fold_rmse, fold_sizes, fold_time = [], [], [], []
+    for train, test in KFold(n_splits=int(folds), shuffle=True, random_state=seed).split(x_arr):
+        model = fit_gpr(x_arr[train], y_arr[train], **fit_kwargs)
+        pred[test] = model.predict(x_arr[test])
+        fold_r2.append(_r2(y_arr[test], pred[test]))
+        fold_rmse.append(float(np.sqrt(np.mean((y_arr[test] - pred[test]) ** 2))))
+        fold_sizes.append(int(test.size))
+        fold_time.append(model.fit_time_s)
+    return {
+        "r2": _r2(y_arr, pred),
+        "rmse_l": float(np.sqrt(np.mean((y_arr - pred) ** 2))),
+        "fold_r2": fold_r2,
+        "fold_rmse_l": fold_rmse,
+        "fold_sizes": fold_sizes,
+        "fold_fit_time_s": fold_time,
+        "predictions": pred,
+        "folds": int(folds),
+        "seed": int(seed),
+    }
+
+
+def feature_matrix(params: Mapping[str, np.ndarray], names: Sequence[str]) -> np.ndarray:
+    """Stack the named parameter arrays as the columns of a GPR input matrix.
+
+    Parameters
+    ----------
+    params : mapping of str to array_like, each shape (n,)
+        Per-driver parameter values.
+    names : sequence of str
+        Columns to take, in order (e.g. from ``select_features``).
+
+    Returns
+    -------
+    ndarray, shape (n, len(names))
+    """
+    missing = [name for name in names if name not in params]
+    if missing or not names:
+        raise InputError("feature_matrix: names", f"unknown or no parameters {missing}",
+                         f"choose from {sorted(params)}")
+    return np.column_stack([np.asarray(params[name], dtype=float) for name in names])

@@ -1,0 +1,192 @@
+"""The ``ecosumo`` command: parses arguments and calls the orchestrator. No physics here."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from ecosumo.errors import EcosumoError
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    from ecosumo.scenario import load_scenario
+    from ecosumo.study import run_study
+
+    scenario = load_scenario(args.scenario).with_overrides(drivers=args.drivers, engine=args.engine)
+    if args.drivers is not None and args.drivers < 2:
+        raise EcosumoError(f"--drivers must be at least 2, got {args.drivers}")
+    if args.test_drivers is not None:
+        import dataclasses
+        scenario = scenario.with_overrides(
+            analysis=dataclasses.replace(scenario.analysis, test_drivers=args.test_drivers))
+    out = run_study(scenario, args.out, workers=args.workers, resume=args.resume,
+                    save_trajectories=args.save_trajectories, progress=not args.quiet,
+                    report=not args.no_report)
+    print(f"results in {out}" + ("" if args.no_report else f"; report: {out / 'report.html'}"))
+    return 0
+
+
+def _cmd_report(args: argparse.Namespace) -> int:
+    from ecosumo.report import write_report
+
+    path = write_report(Path(args.dir))
+    print(f"report: {path}")
+    return 0
+
+
+def _cmd_traces_show(args: argparse.Namespace) -> int:
+    from ecosumo.traces.io import load_traces
+    from ecosumo.traces.summary import plot_traces, summarize
+
+    traces = load_traces(args.path, trip=args.trip)
+    rows = summarize(traces)
+    if args.json:
+        print(json.dumps({"trips": rows}, indent=2, default=str))
+    else:
+        keys = ["trip", "start", "duration_s", "distance_m", "max_speed_m_s", "mean_speed_m_s",
+                "stops", "repaired_gaps"]
+        print("  ".join(f"{k:>14}" for k in keys))
+        for i, row in enumerate(rows, start=args.trip or 1):
+            row = {"trip": i, **row}
+            print("  ".join(f"{_fmt(row.get(k)):>14}" for k in keys))
+    if args.plot:
+        plot_traces(traces, args.plot)
+        print(f"plot: {args.plot}", file=sys.stderr)
+    return 0
+
+
+def _fmt(value) -> str:
+    if isinstance(value, float):
+        return f"{value:.1f}"
+    return str(value)
+
+
+def _cmd_vehicle_calibrate(args: argparse.Namespace) -> int:
+    from ecosumo.physics.calibration import calibrate, calibration_to_dict
+
+    cal = calibrate(mass_kg=args.mass_kg, drag_coefficient=args.drag_coefficient,
+                    frontal_area_m2=args.frontal_area_m2, cylinders=args.cylinders,
+                    displacement_l=args.displacement_l, city_mpg=args.city_mpg,
+                    highway_mpg=args.highway_mpg)
+    d = calibration_to_dict(cal)
+    if args.json:
+        print(json.dumps(d, indent=2, default=float))
+    else:
+        for k, v in d.items():
+            print(f"{k:>32}  {v:.6g}" if isinstance(v, float) else f"{k:>32}  {v}")
+    return 0
+
+
+def _cmd_vehicle_list(args: argparse.Namespace) -> int:
+    from ecosumo.vehicles import load_vehicles
+
+    vehicles = load_vehicles(args.file)
+    rows = [{"name": name, "mass_kg": v.mass_kg, "alpha0": v.alpha0, "alpha1": v.alpha1,
+             "alpha2": v.alpha2, "description": getattr(v, "description", "")}
+            for name, v in vehicles.items()]
+    if args.json:
+        print(json.dumps(rows, indent=2))
+    else:
+        for r in rows:
+            print(f"{r['name']:>16}  {r['mass_kg']:7.0f} kg  a0={r['alpha0']:.5g}  "
+                  f"a1={r['alpha1']:.5g}  a2={r['alpha2']:.3g}  {r['description']}")
+    return 0
+
+
+def _cmd_vehicle_mpg(args: argparse.Namespace) -> int:
+    from ecosumo.physics.calibration import mpg_table
+    from ecosumo.vehicles import load_vehicles
+
+    rows = mpg_table(load_vehicles(args.file))
+    if args.json:
+        print(json.dumps(rows, indent=2, default=float))
+    else:
+        keys = list(rows[0])
+        print("  ".join(f"{k:>14}" for k in keys))
+        for r in rows:
+            print("  ".join(f"{_fmt(r[k]):>14}" for k in keys))
+    return 0
+
+
+def _cmd_scenario_check(args: argparse.Namespace) -> int:
+    from ecosumo.scenario import load_scenario
+
+    scenario = load_scenario(args.scenario)
+    print(json.dumps(scenario.to_dict(), indent=2, default=str))
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="ecosumo", description="Driving style and fuel economy over real commute traffic, "
+        "simulated with SUMO (Ma & Wang's study and beyond).")
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    run = sub.add_parser("run", help="run a scenario: simulate, analyse, report")
+    run.add_argument("scenario", help="scenario TOML file (see scenarios/)")
+    run.add_argument("--out", required=True, help="results folder")
+    run.add_argument("--drivers", type=int, help="number of drivers (overrides the scenario)")
+    run.add_argument("--test-drivers", type=int, help="size of the eq. (22) test population")
+    run.add_argument("--workers", type=int, help="worker processes (default: scenario, else one per core)")
+    run.add_argument("--engine", choices=("sumo", "fast"), help="simulation engine (default: scenario)")
+    run.add_argument("--save-trajectories", action="store_true",
+                     help="also write trajectories/<traffic>.npz with every driver's motion")
+    run.add_argument("--resume", action="store_true", help="continue an interrupted run in --out")
+    run.add_argument("--no-report", action="store_true", help="skip the HTML report")
+    run.add_argument("--quiet", action="store_true", help="no progress bars")
+    run.set_defaults(func=_cmd_run)
+
+    rep = sub.add_parser("report", help="(re)write DIR/report.html from a results folder")
+    rep.add_argument("dir")
+    rep.set_defaults(func=_cmd_report)
+
+    traces = sub.add_parser("traces", help="inspect traces").add_subparsers(dest="traces_cmd", required=True)
+    show = traces.add_parser("show", help="per-trip summary of a trace file or folder")
+    show.add_argument("path", help="EPA cycle CSV, CMAP folder / trips.csv / day file, or GPX")
+    show.add_argument("--trip", type=int, help="only trip N (1-based, in time order)")
+    show.add_argument("--json", action="store_true", help='print {"trips": [...]} as JSON')
+    show.add_argument("--plot", metavar="OUT.png", help="draw speed-time and speed-distance")
+    show.set_defaults(func=_cmd_traces_show)
+
+    veh = sub.add_parser("vehicle", help="vehicles and fuel-model calibration").add_subparsers(
+        dest="vehicle_cmd", required=True)
+    cal = veh.add_parser("calibrate", help="VT-CPFM-1 coefficients from physical data and EPA mpg")
+    for flag, typ in (("--mass-kg", float), ("--drag-coefficient", float),
+                      ("--frontal-area-m2", float), ("--cylinders", int),
+                      ("--displacement-l", float), ("--city-mpg", float), ("--highway-mpg", float)):
+        cal.add_argument(flag, type=typ, required=True)
+    cal.add_argument("--json", action="store_true")
+    cal.set_defaults(func=_cmd_vehicle_calibrate)
+    lst = veh.add_parser("list", help="the vehicles in data/vehicles.toml")
+    lst.add_argument("--file", help="another vehicles TOML file")
+    lst.add_argument("--json", action="store_true")
+    lst.set_defaults(func=_cmd_vehicle_list)
+    mpg = veh.add_parser("mpg", help="each vehicle's mpg on UDDS, HWFET, US06 and NYCC")
+    mpg.add_argument("--file", help="another vehicles TOML file")
+    mpg.add_argument("--json", action="store_true")
+    mpg.set_defaults(func=_cmd_vehicle_mpg)
+
+    scen = sub.add_parser("scenario", help="scenario files").add_subparsers(dest="scenario_cmd", required=True)
+    chk = scen.add_parser("check", help="validate a scenario and print it resolved")
+    chk.add_argument("scenario")
+    chk.set_defaults(func=_cmd_scenario_check)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return args.func(args)
+    except EcosumoError as exc:
+        print(f"ecosumo: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("ecosumo: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

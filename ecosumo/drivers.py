@@ -1,0 +1,45 @@
+"""Driver populations: every driver's IDM parameters from one seed, one stream per driver.
+
+Driver i of a population always gets the same parameters whatever the batching, the worker count
+or the number of drivers drawn (``numpy.random.SeedSequence(seed, spawn_key=(population, i))``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ecosumo.engines.base import Drivers
+
+PARAMETERS = ("a_m_s2", "b_m_s2", "T_s", "s0_m")
+#: Population keys of the spawn streams.
+TRAINING, TEST = 0, 1
+#: Eq. (22): the test population's standard deviation as a fraction of the mid-range mean.
+TEST_RELATIVE_SD = 0.1
+
+
+def _streams(seed: int, population: int, ids: np.ndarray):
+    for i in ids:
+        yield np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(population, int(i))))
+
+
+def draw_uniform_drivers(ranges: dict, ids: np.ndarray, seed: int) -> Drivers:
+    """Algorithm 1, line 5: W ~ U(W_min, W_max) per parameter (Table 1 ranges)."""
+    ids = np.asarray(ids, dtype=np.int64)
+    u = np.array([rng.random(4) for rng in _streams(seed, TRAINING, ids)]).reshape(-1, 4)
+    cols = [ranges[p][0] + (ranges[p][1] - ranges[p][0]) * u[:, j] for j, p in enumerate(PARAMETERS)]
+    return Drivers(*cols, driver_id=ids)
+
+
+def draw_test_drivers(ranges: dict, ids: np.ndarray, seed: int) -> Drivers:
+    """Eq. (22): W_test ~ N(mean, (0.1 mean)^2), mean = the middle of each Table 1 range.
+
+    The paper does not say what happens outside the range. With a 10 % standard deviation the
+    Table 1 range ends lie 8.2 sd (a), 5 sd (b, s0) and 4.3 sd (T) from the mean, so a draw
+    outside the range is rare (about 1 in 60,000 for T); nothing is clipped, the draw is used as
+    is, and every value is positive.
+    """
+    ids = np.asarray(ids, dtype=np.int64)
+    z = np.array([rng.standard_normal(4) for rng in _streams(seed, TEST, ids)]).reshape(-1, 4)
+    mids = np.array([0.5 * (ranges[p][0] + ranges[p][1]) for p in PARAMETERS])
+    w = mids * (1.0 + TEST_RELATIVE_SD * z)
+    return Drivers(*(w[:, j] for j in range(4)), driver_id=ids)

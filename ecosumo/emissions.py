@@ -1,0 +1,411 @@
+"""SUMO's built-in emission models (fuel only) on trajectories the engines produced.
+
+The comparison model for the paper's VT-CPFM fuel: every follower trajectory is fed back into
+SUMO 1.28 and SUMO's own emission code computes the fuel, under each requested emission class.
+Engine-independent: the input is speed and position [drivers, steps] (the
+:class:`~ecosumo.engines.base.Trajectories` convention), wherever they came from.
+
+How (one libsumo run for all drivers and classes):
+
+- One replay vehicle per (class, driver), each alone on its own edge of a corridor network built
+  from the trace (:func:`ecosumo.network.build_corridor_network`), so SUMO sees the trace's
+  grade at the vehicle's position.
+- Row 0 of a trajectory is the insertion (``departPos``/``departSpeed`` = row 0). For k >= 1 the
+  replay sets ``setSpeedMode(0)`` + ``setSpeed(v[k])`` before step k, so after the step the speed
+  is ``v[k]``, the position ``x[k-1] + v[k] dt`` (SUMO's semi-implicit Euler, as in the engines),
+  the acceleration SUMO's emission code sees ``(v[k] - v[k-1]) / dt`` (0 at insertion) and the
+  slope that of the vehicle's chord (front to back bumper, degrees).
+- ``vehicle.getFuelConsumption`` [mg/s] after step k is the rate over the step (k-1, k]; the trip
+  fuel over the time window [0, t_arrival] is ``sum_{k=1..arrival} rate_k dt`` — exactly what
+  SUMO's own emissions device accumulates (``fuel_abs`` in tripinfo; the insertion row is not a
+  step and is not counted). Litres = mg / 1e6 / density [kg/L].
+- Positions SUMO reports are checked against the input (``POSITION_TOL_M``) and SUMO's slope
+  against the trace's elevation profile (``SLOPE_TOL_DEG``); a mismatch raises.
+
+Only this module and the SUMO engine import libsumo, and only inside functions. libsumo holds
+one simulation per process: do not call this while another libsumo simulation runs in the same
+process (the study calls it inside worker processes). See ``docs/emissions.md``.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import tempfile
+from pathlib import Path
+from typing import Mapping, Sequence
+
+import numpy as np
+
+from ecosumo.engines.base import FOLLOWER_LENGTH_M, LEADER_DEPART_POS_M, Trajectories
+from ecosumo.errors import EcosumoError, InputError
+from ecosumo.network import CorridorNetwork, build_corridor_network
+from ecosumo.traces.trace import Trace
+
+#: Emission classes supported here; each was checked to load and give fuel in the eclipse-sumo /
+#: libsumo 1.28.0 wheels (tests/test_emissions.py). The first is SUMO's default class.
+VALID_CLASSES: tuple[str, ...] = (
+    "HBEFA4/PC_petrol_Euro-4",
+    "HBEFA4/PC_petrol_Euro-6ab",
+    "HBEFA4/LCV_petrol_N1-II_Euro-6ab",  # light commercial vehicle (light truck), N1 class II
+    "HBEFA3/PC_G_EU4",
+    "HBEFA3/LDV_G_EU6",  # light duty vehicle (light truck)
+    "PHEMlight/PC_G_EU4",
+    "PHEMlight5/PC_EU4_G",
+)
+#: Fuel of each supported class (all petrol; SUMO's diesel classes are not in VALID_CLASSES).
+FUEL_OF_CLASS: dict[str, str] = {cls: "petrol" for cls in VALID_CLASSES}
+#: Fuel density [kg/L]: the values SUMO itself divides by for ``--emissions.volumetric-fuel``
+#: (measured: mg/s over ml/s = 742.0 for HBEFA3/PC_G_EU4, 836.0 for HBEFA3/PC_D_EU4).
+FUEL_DENSITY_KG_L: dict[str, float] = {"petrol": 0.742, "diesel": 0.836}
+MG_PER_KG = 1e6
+
+#: Length of a replay vehicle [m]: the follower's (SUMO's slope is the front-to-back chord).
+REPLAY_LENGTH_M = FOLLOWER_LENGTH_M
+#: Largest allowed |SUMO position - input position| [m]. SUMO repeats the engines' x += v dt in
+#: double precision, so only rounding (1e-12 m at 30 km) separates them; anything larger means
+#: the input positions do not follow from the speeds by SUMO's update, or SUMO did not obey.
+POSITION_TOL_M = 1e-9
+#: Largest allowed |SUMO slope - trace slope| [deg]. The network stores elevations to 1 mm, so the
+#: chord over the 5 m vehicle can be off by up to 1 mm / 5 m = 2e-4 rad = 0.011 deg.
+SLOPE_TOL_DEG = 0.02
+#: Positions and slopes are read back every this many steps (and at each window's last row).
+#: A position error is cumulative (x is a running sum of speeds), so a stride cannot hide one.
+CHECK_EVERY_STEPS = 10
+
+
+def validate_classes(classes: Sequence[str] | str, where: str) -> tuple[str, ...]:
+    """The classes as a tuple, or :class:`InputError` naming ``where`` and the valid classes.
+
+    Parameters
+    ----------
+    classes : sequence of str
+        SUMO emission class names, e.g. ``"HBEFA4/PC_petrol_Euro-4"`` (case-sensitive, as SUMO).
+    where : str
+        What to name in the message (file and key, e.g. ``"study.toml: emissions.classes"``).
+    """
+    if isinstance(classes, str):
+        classes = [classes]
+    classes = tuple(classes)
+    valid = ", ".join(VALID_CLASSES)
+    if not classes:
+        raise InputError(where, "no emission class given", f"use one or more of: {valid}")
+    unknown = [c for c in classes if c not in VALID_CLASSES]
+    if unknown:
+        raise InputError(where, f"unknown emission class{'es' if len(unknown) > 1 else ''} "
+                         f"{', '.join(map(repr, unknown))}", f"use one or more of: {valid}")
+    dupes = sorted({c for c in classes if classes.count(c) > 1})
+    if dupes:
+        raise InputError(where, f"emission class listed twice: {', '.join(dupes)}",
+                         "list each class once")
+    return classes
+
+
+def model_label(cls: str) -> str:
+    """Column-safe name of a class: ``"HBEFA4/PC_petrol_Euro-4"`` -> ``"hbefa4_pc_petrol_euro_4"``.
+
+    Used in ``fuel_l_<label>`` result columns. Distinct for every class in ``VALID_CLASSES``.
+    """
+    return re.sub(r"[^a-z0-9]+", "_", cls.lower()).strip("_")
+
+
+def fuel_density_kg_l(cls: str) -> float:
+    """Density [kg/L] of the fuel the class burns (see ``FUEL_DENSITY_KG_L``)."""
+    validate_classes([cls], "emission class")
+    return FUEL_DENSITY_KG_L[FUEL_OF_CLASS[cls]]
+
+
+def fuel_l_from_rates(rate_mg_s: np.ndarray, step_s: float, density_kg_l: float,
+                      until_step: np.ndarray | None = None) -> np.ndarray:
+    """Trip fuel [L] from SUMO fuel rates per row, over each driver's window.
+
+    Parameters
+    ----------
+    rate_mg_s : ndarray [N, T] or [T]
+        ``vehicle.getFuelConsumption`` after each step [mg/s]; row 0 (insertion) is not a step
+        and is ignored.
+    step_s : float
+        Step length [s].
+    density_kg_l : float
+        Fuel density [kg/L].
+    until_step : ndarray of int [N], optional
+        Last row of each window (default: the last row). Fuel is summed over rows 1..until.
+
+    Returns
+    -------
+    ndarray [N] (or float for a 1-D input) : litres.
+    """
+    rate = np.atleast_2d(np.asarray(rate_mg_s, dtype=float))
+    n, t = rate.shape
+    until = _until_rows(until_step, n, t, "until_step")
+    rows = np.arange(t)
+    inside = (rows[None, :] >= 1) & (rows[None, :] <= until[:, None])
+    fuel = np.where(inside, rate, 0.0).sum(axis=1) * step_s / MG_PER_KG / density_kg_l
+    return fuel if np.ndim(rate_mg_s) == 2 else float(fuel[0])
+
+
+def sumo_fuel_l(trajectories: Trajectories | tuple[np.ndarray, np.ndarray], trace: Trace,
+                classes: Sequence[str], *, step_s: float,
+                net_dir: str | os.PathLike | None = None,
+                until_step: np.ndarray | None = None,
+                density_kg_l: float | Mapping[str, float] | None = None) -> dict[str, np.ndarray]:
+    """Each driver's trip fuel [L] under each SUMO emission class, by replay in SUMO.
+
+    Parameters
+    ----------
+    trajectories : Trajectories or (speed_m_s, position_m)
+        Follower speed [m/s] and front-bumper position [m] relative to the leader's start,
+        arrays [N, T] (or [T] for one driver); row k is the state after k steps.
+    trace : Trace
+        The leader trace the trajectories were simulated behind (its distance sets the edge
+        length, its elevation profile the grade).
+    classes : sequence of str
+        Emission classes (see ``VALID_CLASSES``).
+    step_s : float
+        Step length of the trajectories [s].
+    net_dir : path, optional
+        Network cache directory (see :func:`ecosumo.network.build_corridor_network`).
+    until_step : ndarray of int [N], optional
+        Each driver's arrival row: fuel is summed over the steps 1..until (time window
+        [0, until * step_s]). Default: the whole trajectory.
+    density_kg_l : float or mapping class -> float, optional
+        Fuel density [kg/L]; default from the class's fuel (``FUEL_DENSITY_KG_L``).
+
+    Returns
+    -------
+    dict
+        Class name -> ndarray [N] of litres, in the order of ``classes``.
+    """
+    speed, pos = _as_arrays(trajectories, step_s)
+    classes = validate_classes(classes, "sumo_fuel_l classes")
+    until = _until_rows(until_step, speed.shape[0], speed.shape[1], "until_step")
+    total_mg, _ = _replay(speed, pos, trace, classes, step_s, until, net_dir, record=False)
+    return {cls: total_mg[j] * step_s / MG_PER_KG / _density(cls, density_kg_l)
+            for j, cls in enumerate(classes)}
+
+
+def sumo_fuel_rates(trajectories: Trajectories | tuple[np.ndarray, np.ndarray], trace: Trace,
+                    classes: Sequence[str], *, step_s: float,
+                    net_dir: str | os.PathLike | None = None) -> dict[str, dict[str, np.ndarray]]:
+    """SUMO's per-row fuel rate, acceleration and slope on the replay (for checks; memory C*N*T).
+
+    Same replay as :func:`sumo_fuel_l`, whole trajectories. Returns, per class, arrays [N, T]:
+    ``fuel_mg_s`` (row 0 is the rate SUMO reports at insertion), ``accel_m_s2`` and
+    ``slope_deg`` (``vehicle.getAcceleration`` / ``getSlope`` on the replay vehicle).
+    """
+    speed, pos = _as_arrays(trajectories, step_s)
+    classes = validate_classes(classes, "sumo_fuel_rates classes")
+    until = np.full(speed.shape[0], speed.shape[1] - 1)
+    _, rec = _replay(speed, pos, trace, classes, step_s, until, net_dir, record=True)
+    return {cls: {key: rec[key][j] for key in rec} for j, cls in enumerate(classes)}
+
+
+# --- internals ---------------------------------------------------------------------------------
+def _density(cls: str, density_kg_l: float | Mapping[str, float] | None) -> float:
+    if density_kg_l is None:
+        return fuel_density_kg_l(cls)
+    value = density_kg_l[cls] if isinstance(density_kg_l, Mapping) else density_kg_l
+    if not np.isfinite(value) or value <= 0:
+        raise InputError("density_kg_l", f"fuel density must be positive, got {value!r}",
+                         "petrol is 0.742 kg/L, diesel 0.836 kg/L")
+    return float(value)
+
+
+def _as_arrays(trajectories: Trajectories | tuple[np.ndarray, np.ndarray],
+               step_s: float) -> tuple[np.ndarray, np.ndarray]:
+    if not (np.isfinite(step_s) and step_s > 0):
+        raise InputError("step_s", f"step must be positive, got {step_s!r}")
+    if isinstance(trajectories, Trajectories):
+        dt = np.diff(trajectories.time_s)
+        if dt.size and not np.allclose(dt, step_s, rtol=0, atol=1e-9):
+            raise InputError("step_s", f"{step_s:g} s does not match the trajectories' time grid "
+                             f"({float(np.median(dt)):g} s)", "pass the step they were simulated at")
+        speed, pos = trajectories.speed_m_s, trajectories.position_m
+    else:
+        speed, pos = trajectories
+    speed = np.atleast_2d(np.ascontiguousarray(speed, dtype=float))
+    pos = np.atleast_2d(np.ascontiguousarray(pos, dtype=float))
+    if speed.shape != pos.shape or speed.ndim != 2 or speed.shape[0] == 0 or speed.shape[1] < 2:
+        raise InputError("trajectories", f"speed {speed.shape} and position {pos.shape} must be "
+                         "arrays [drivers, steps] of the same shape with at least 2 steps")
+    if not (np.isfinite(speed).all() and np.isfinite(pos).all()):
+        raise InputError("trajectories", "speed or position has NaN or infinite values")
+    if speed.min() < 0:
+        raise InputError("trajectories", f"negative speed {speed.min():g} m/s",
+                         "SUMO vehicles cannot reverse")
+    return speed, pos
+
+
+def _until_rows(until_step: np.ndarray | None, n: int, t: int, where: str) -> np.ndarray:
+    if until_step is None:
+        return np.full(n, t - 1, dtype=np.int64)
+    until = np.asarray(until_step)
+    if until.shape != (n,) or not np.issubdtype(until.dtype, np.integer):
+        raise InputError(where, f"want {n} integer row indices, got shape {until.shape} of "
+                         f"{until.dtype}")
+    if until.min() < 0 or until.max() > t - 1:
+        raise InputError(where, f"row indices must lie in 0..{t - 1}, got {until.min()}.."
+                         f"{until.max()}")
+    return until.astype(np.int64)
+
+
+def _start_offset(pos0: np.ndarray) -> float:
+    """Lane position of trace distance 0: the engines' leader depart position, unless a
+    trajectory starts so far back that the replay vehicle's back would be off the edge."""
+    need = REPLAY_LENGTH_M - float(pos0.min())
+    return LEADER_DEPART_POS_M if need <= LEADER_DEPART_POS_M else float(np.ceil(need + 1.0))
+
+
+def _expected_slope_deg(trace: Trace, pos_m: np.ndarray) -> np.ndarray:
+    """SUMO's vehicle slope on the corridor: the chord from back to front bumper [deg]."""
+    rise = trace.elevation_at(pos_m) - trace.elevation_at(pos_m - REPLAY_LENGTH_M)
+    return np.degrees(np.arcsin(np.clip(rise / REPLAY_LENGTH_M, -1.0, 1.0)))
+
+
+def _write_routes(path: Path, speed0: np.ndarray, depart_pos: np.ndarray,
+                  classes: tuple[str, ...]) -> list[list[str]]:
+    """One vType per class, one vehicle per (class, driver) on edge j*N + i; ids [driver][class]."""
+    n = speed0.size
+    lines = ["<routes>"]
+    for j, cls in enumerate(classes):
+        # Large limits: with speed mode 0 SUMO ignores them, they only keep it from warning.
+        lines.append(f'    <vType id="c{j}" emissionClass="{cls}" length="{REPLAY_LENGTH_M!r}" '
+                     'maxSpeed="100" accel="50" decel="50" emergencyDecel="50" speedDev="0" '
+                     'sigma="0"/>')
+    ids = [[f"c{j}d{i}" for j in range(len(classes))] for i in range(n)]
+    for j in range(len(classes)):
+        for i in range(n):
+            edge = CorridorNetwork.edge_id(j * n + i)
+            lines.append(f'    <vehicle id="{ids[i][j]}" type="c{j}" depart="0" departLane="0" '
+                         f'departPos="{float(depart_pos[i])!r}" '
+                         f'departSpeed="{float(speed0[i])!r}"><route edges="{edge}"/></vehicle>')
+    lines.append("</routes>\n")
+    path.write_text("\n".join(lines))
+    return ids
+
+
+def _sumo_args(net: Path, routes: Path, step_s: float) -> list[str]:
+    return ["sumo", "-n", str(net), "-r", str(routes), "--step-length", repr(float(step_s)),
+            "--begin", "0", "--default.speeddev", "0", "--time-to-teleport", "-1",
+            "--collision.action", "none", "--collision.check-junctions", "false",
+            "--emissions.volumetric-fuel", "false",  # mg/s for every class (see FUEL_DENSITY_KG_L)
+            "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true",
+            "--seed", "0", "--max-depart-delay", "0"]
+
+
+def _replay(speed: np.ndarray, pos: np.ndarray, trace: Trace, classes: tuple[str, ...],
+            step_s: float, until: np.ndarray, net_dir: str | os.PathLike | None,
+            *, record: bool) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+    """Run the replay. Returns the sum of the fuel rates over each window's steps [mg/s], [C, N]
+    (times step_s gives mg), and, if ``record``, per-row arrays [C, N, T]."""
+    import libsumo  # only here and in the SUMO engine, only when it runs
+
+    if libsumo.isLoaded():
+        raise EcosumoError("a libsumo simulation is already running in this process; compute "
+                           "SUMO fuel in a separate worker process or after it closes")
+    n, t = speed.shape
+    c = len(classes)
+    offset = _start_offset(pos[:, 0])
+    network = build_corridor_network(trace, n * c, start_offset_m=offset, net_dir=net_dir)
+    if float(pos.max()) + offset > network.edge_length_m - 1.0:
+        raise InputError(f"trace {trace.name!r}", f"trajectories reach {pos.max():.1f} m, beyond "
+                         f"the corridor built for the trace ({network.edge_length_m - offset:.1f} m)",
+                         "pass the trace the trajectories were simulated behind")
+    order = np.argsort(-until, kind="stable")  # drivers in order of window end, latest first
+    until_sorted = until[order]
+    n_active = np.searchsorted(-until_sorted, -np.arange(t + 1), side="right")  # until >= k
+    sums = np.zeros(n * c)  # sorted driver-major, class-minor
+    rec: dict[str, np.ndarray] = {}
+    if record:
+        rec = {k: np.zeros((t, n * c)) for k in ("fuel_mg_s", "accel_m_s2", "slope_deg")}
+    with tempfile.TemporaryDirectory(prefix="ecosumo-emis-") as tmp:
+        routes = Path(tmp) / "replay.rou.xml"
+        ids = _write_routes(routes, speed[:, 0], pos[:, 0] + offset, classes)
+        veh = [ids[i] for i in order]  # [sorted driver][class]
+        flat = [vid for per_driver in veh for vid in per_driver]
+        libsumo.start(_sumo_args(network.path, routes, step_s))
+        try:
+            vehicle = libsumo.vehicle
+            libsumo.simulationStep()  # inserts every replay vehicle: row 0
+            if vehicle.getIDCount() != n * c:
+                raise EcosumoError(f"SUMO inserted {vehicle.getIDCount()} of {n * c} replay "
+                                   "vehicles (a network or depart position problem)")
+            for vid in flat:
+                vehicle.setSpeedMode(vid, 0)
+            get_fuel, set_speed, step = (vehicle.getFuelConsumption, vehicle.setSpeed,
+                                         libsumo.simulationStep)
+            spd = speed[order]
+            if record:
+                _record(rec, 0, flat, vehicle)
+            _check(vehicle, veh, order, np.arange(n), 0, pos, offset, trace, classes)
+            for i in range(int(n_active[1]), n):  # empty windows (until = 0)
+                for vid in veh[i]:
+                    vehicle.remove(vid)
+            k_last = int(until_sorted[0])
+            for k in range(1, k_last + 1):
+                na = int(n_active[k])
+                if k == 1:  # before any setSpeed SUMO would drive the vehicles itself
+                    changed = np.arange(na)
+                else:  # a set speed holds until changed: only send the changes
+                    changed = np.flatnonzero(spd[:na, k] != spd[:na, k - 1])
+                col = spd[:, k]
+                for i in changed.tolist():
+                    v = float(col[i])
+                    for vid in veh[i]:
+                        set_speed(vid, v)
+                step()
+                m = na * c
+                sums[:m] += [get_fuel(vid) for vid in flat[:m]]
+                if record:
+                    _record(rec, k, flat, vehicle)
+                ending = int(n_active[k + 1])
+                if k % CHECK_EVERY_STEPS == 0 or ending < na:
+                    rows = np.arange(na) if k % CHECK_EVERY_STEPS == 0 else np.arange(ending, na)
+                    _check(vehicle, veh, order, rows, k, pos, offset, trace, classes)
+                for i in range(ending, na):  # windows that end at this row: done with them
+                    for vid in veh[i]:
+                        vehicle.remove(vid)
+        finally:
+            libsumo.close()
+    total = np.empty((c, n))
+    total[:, order] = sums.reshape(n, c).T
+    if record:
+        unsorted = {}
+        for key, arr in rec.items():
+            out = np.empty((c, n, t))
+            out[:, order, :] = arr.reshape(t, n, c).transpose(2, 1, 0)
+            unsorted[key] = out
+        rec = unsorted
+    return total, rec
+
+
+def _record(rec: dict[str, np.ndarray], k: int, flat: list[str], vehicle) -> None:
+    rec["fuel_mg_s"][k] = [vehicle.getFuelConsumption(v) for v in flat]
+    rec["accel_m_s2"][k] = [vehicle.getAcceleration(v) for v in flat]
+    rec["slope_deg"][k] = [vehicle.getSlope(v) for v in flat]
+
+
+def _check(vehicle, veh: list[list[str]], order: np.ndarray, rows: np.ndarray, k: int,
+           pos: np.ndarray, offset: float, trace: Trace, classes: tuple[str, ...]) -> None:
+    """SUMO's positions (every class) and slope (first class) against the input and the trace."""
+    if rows.size == 0:
+        return
+    drivers = order[rows]
+    want = pos[drivers, k]
+    got = np.array([[vehicle.getLanePosition(vid) for vid in veh[i]] for i in rows]) - offset
+    err = np.abs(got - want[:, None])
+    if err.max() > POSITION_TOL_M:
+        r, j = np.unravel_index(int(err.argmax()), err.shape)
+        raise EcosumoError(
+            f"replay of driver {int(drivers[r])} under {classes[j]} is at {got[r, j]:.9f} m after "
+            f"step {k}, the input says {want[r]:.9f} m: positions must follow from the speeds by "
+            "SUMO's update x[k] = x[k-1] + v[k]*dt (semi-implicit Euler)")
+    slope = np.array([vehicle.getSlope(veh[i][0]) for i in rows])
+    expect = _expected_slope_deg(trace, want)
+    bad = np.abs(slope - expect)
+    if bad.max() > SLOPE_TOL_DEG:
+        r = int(bad.argmax())
+        raise EcosumoError(
+            f"SUMO's slope for driver {int(drivers[r])} at {want[r]:.1f} m is {slope[r]:.4f} deg, "
+            f"the trace's profile gives {expect[r]:.4f} deg: the corridor network does not carry "
+            f"the elevation of trace {trace.name!r}")

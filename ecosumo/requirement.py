@@ -1,0 +1,48 @@
+"""The paper's requirement that all trajectories have approximately equal travel time and distance.
+
+Section III.B: "We require that all trajectories have approximately equal travel time and
+distance", to keep detours and overly slow drivers out of the correlation. The paper gives no
+tolerance; ours are scenario settings (``[requirement]``), and every driver set aside is kept in
+the results with the reason, never dropped silently.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+
+def apply_requirement(df: pd.DataFrame, scenario) -> pd.DataFrame:
+    """Add ``kept`` and ``set_aside`` (reason) columns, comparing each driver with the leader.
+
+    The references per traffic are the leader's trip distance and duration, from the trace.
+    """
+    from ecosumo.batch import traffic_trace
+
+    df = df.copy()
+    reasons = np.full(len(df), "", dtype=object)
+    for spec in scenario.traffic:
+        sel = (df["traffic"] == spec.name).to_numpy()
+        if not sel.any():
+            continue
+        trace = traffic_trace({"name": spec.name, "trace": str(spec.trace), "trip": spec.trip,
+                               "date": spec.date, "period": spec.period}, scenario.step_s)
+        ref_d = trace.total_distance_m
+        moving = np.nonzero(trace.speed_m_s > 0)[0]
+        ref_t = (moving[-1] + 1) * scenario.step_s if moving.size else trace.duration_s
+        sub = df.loc[sel]
+        dev = (sub["distance_m"] - ref_d).abs() / ref_d * 100.0
+        excess = (sub["travel_time_s"] - ref_t) / ref_t * 100.0
+        r = np.full(sel.sum(), "", dtype=object)
+        r[(dev > scenario.max_distance_deviation_pct).to_numpy()] = (
+            f"distance differs from the leader's by more than {scenario.max_distance_deviation_pct:g} %")
+        r[(excess > scenario.max_travel_time_excess_pct).to_numpy()] = (
+            f"travel time exceeds the leader's by more than {scenario.max_travel_time_excess_pct:g} %")
+        r[(sub["collisions"] > 0).to_numpy()] = "collision"
+        r[~sub["arrived"].to_numpy()] = "did not come to rest before the simulation ended"
+        reasons[sel] = r
+        df.loc[sel, "leader_distance_m"] = ref_d
+        df.loc[sel, "leader_travel_time_s"] = ref_t
+    df["set_aside"] = reasons
+    df["kept"] = reasons == ""
+    return df

@@ -1,0 +1,251 @@
+"""The orchestrator: scenario -> batches (worker processes) -> results folder -> analysis -> report.
+
+Results folder layout::
+
+    DIR/manifest.json          resolved scenario, seed, engine, versions, timings, status
+    DIR/batches/...            one Parquet file per finished batch (what --resume relies on)
+    DIR/drivers.parquet        one row per driver and scenario (traffic x vehicle), training set
+    DIR/test_drivers.parquet   the eq. (22) test population, same columns
+    DIR/envelopes/<traffic>.npz  per-step speed envelope of all drivers + the leader (Figs 7-8)
+    DIR/trajectories/<traffic>.npz  full trajectories (with --save-trajectories)
+    DIR/tables/*.csv, DIR/figures/*.png, DIR/report.html
+"""
+
+from __future__ import annotations
+
+import json
+import multiprocessing
+import os
+import platform
+import sys
+import time
+from dataclasses import asdict
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ecosumo.batch import BatchTask, batch_path, run_batch, traffic_trace
+from ecosumo.engines.base import EngineConfig
+from ecosumo.errors import EcosumoError
+from ecosumo.scenario import Scenario
+
+MANIFEST = "manifest.json"
+
+
+def engine_config(scenario: Scenario) -> EngineConfig:
+    return EngineConfig(step_s=scenario.step_s, v0_m_s=scenario.v0_m_s, settle_s=scenario.settle_s)
+
+
+def emission_classes(scenario: Scenario) -> dict[str, tuple[str, ...]]:
+    """SUMO classes compared per vehicle: the scenario's, else the vehicle's defaults."""
+    if not scenario.compare_emissions:
+        return {}
+    from ecosumo.vehicles import get_vehicle
+
+    return {v: tuple(scenario.emission_classes.get(v, get_vehicle(v).sumo_emission_classes))
+            for v in scenario.vehicles}
+
+
+def plan_batches(scenario: Scenario, out_dir: Path, *, save_trajectories: bool = False) -> list[BatchTask]:
+    """Every batch of the study, in a fixed order (training first, then the test population)."""
+    config = engine_config(scenario)
+    classes = emission_classes(scenario)
+    size = scenario.batch_size
+    groups = [("train", scenario.drivers)]
+    if scenario.analysis.test_drivers > 0:
+        groups.append(("test", scenario.analysis.test_drivers))
+    tasks = []
+    for group, n_total in groups:
+        for spec in scenario.traffic:
+            traffic = {"name": spec.name, "trace": str(spec.trace), "trip": spec.trip,
+                       "date": spec.date, "period": spec.period, "kind": spec.kind}
+            for index, first in enumerate(range(0, n_total, size)):
+                tasks.append(BatchTask(
+                    out_dir=str(out_dir), traffic=traffic, group=group, index=index,
+                    first_driver=first, n_drivers=min(size, n_total - first), seed=scenario.seed,
+                    ranges={k: tuple(v) for k, v in scenario.ranges.items()},
+                    engine=scenario.engine, config=config, vehicles=scenario.vehicles,
+                    emission_classes=classes, network_edges=min(size, n_total),
+                    save_trajectories=save_trajectories))
+    return tasks
+
+
+def versions() -> dict:
+    from importlib.metadata import PackageNotFoundError, version
+
+    out = {"python": platform.python_version(), "platform": platform.platform()}
+    for pkg in ("ecosumo", "eclipse-sumo", "libsumo", "sumolib", "numpy", "scipy", "pandas",
+                "pyarrow", "dcor", "scikit-learn", "numba", "matplotlib"):
+        try:
+            out[pkg] = version(pkg)
+        except PackageNotFoundError:
+            out[pkg] = None
+    return out
+
+
+def _identity(scenario: Scenario, save_trajectories: bool) -> dict:
+    """What must match for --resume to continue a run (anything else is a different study)."""
+    d = scenario.to_dict()
+    d.pop("path", None)
+    d.pop("workers", None)  # the worker count never changes results
+    d["save_trajectories"] = save_trajectories
+    return d
+
+
+def _write_json(path: Path, data: dict) -> None:
+    tmp = path.with_suffix(".json.tmp")
+    tmp.write_text(json.dumps(data, indent=2, sort_keys=False, default=str) + "\n")
+    os.replace(tmp, path)
+
+
+def _prepare(scenario: Scenario, out_dir: Path, resume: bool, save_trajectories: bool) -> dict:
+    manifest_path = out_dir / MANIFEST
+    identity = _identity(scenario, save_trajectories)
+    if manifest_path.exists():
+        old = json.loads(manifest_path.read_text())
+        if not resume:
+            raise EcosumoError(f"{out_dir} already holds a run ({old.get('status', '?')}): continue "
+                               "it with --resume, or choose another --out")
+        if old.get("identity") != identity:
+            changed = sorted(k for k in identity if old.get("identity", {}).get(k) != identity[k])
+            raise EcosumoError(f"{out_dir} holds a run of a different study (changed: "
+                               f"{', '.join(changed)}): --resume needs the same scenario, seed, "
+                               "engine and driver count")
+        manifest = old
+        manifest.setdefault("resumed_at", []).append(time.strftime("%Y-%m-%dT%H:%M:%S"))
+    else:
+        manifest = {"scenario": scenario.to_dict(), "identity": identity, "seed": scenario.seed,
+                    "engine": scenario.engine, "versions": versions(),
+                    "started_at": time.strftime("%Y-%m-%dT%H:%M:%S"), "timings_s": {}}
+    manifest["status"] = "running"
+    out_dir.mkdir(parents=True, exist_ok=True)
+    _write_json(manifest_path, manifest)
+    return manifest
+
+
+def _worker_count(scenario: Scenario, workers: int | None) -> int:
+    n = workers if workers is not None else scenario.workers
+    return n if n and n > 0 else (os.cpu_count() or 1)
+
+
+def _prebuild(scenario: Scenario, tasks: list[BatchTask]) -> None:
+    """Load every trace and build every network once, before workers start (no build races)."""
+    from ecosumo.engines.base import LEADER_DEPART_POS_M
+    from ecosumo.network import build_corridor_network
+
+    for task in tasks:
+        trace = traffic_trace(task.traffic, task.config.step_s)
+        if scenario.engine == "sumo":
+            build_corridor_network(trace, task.network_edges, start_offset_m=LEADER_DEPART_POS_M)
+
+
+def run_study(scenario: Scenario, out_dir: str | os.PathLike, *, workers: int | None = None,
+              resume: bool = False, save_trajectories: bool = False, progress: bool = True,
+              report: bool = True) -> Path:
+    """Run a scenario into ``out_dir`` (finished batches persist; ``resume`` continues)."""
+    out_dir = Path(out_dir)
+    t0 = time.perf_counter()
+    manifest = _prepare(scenario, out_dir, resume, save_trajectories)
+    tasks = plan_batches(scenario, out_dir, save_trajectories=save_trajectories)
+    todo = [t for t in tasks if not t.path.exists()]
+    unique = {(t.traffic["name"], t.group): t for t in todo}.values()
+    _prebuild(scenario, list(unique))
+    n_workers = min(_worker_count(scenario, workers), max(1, len(todo)))
+    manifest["workers"] = n_workers
+    bar = _progress(len(tasks), len(tasks) - len(todo), progress, scenario.name)
+    try:
+        if n_workers == 1:
+            for task in todo:
+                run_batch(task)
+                bar.update(1)
+        else:
+            ctx = multiprocessing.get_context("spawn")
+            with ctx.Pool(n_workers, maxtasksperchild=8) as pool:
+                for _ in pool.imap_unordered(run_batch, todo):
+                    bar.update(1)
+    except KeyboardInterrupt:
+        bar.close()
+        done = sum(t.path.exists() for t in tasks)
+        manifest["status"] = "interrupted"
+        _write_json(out_dir / MANIFEST, manifest)
+        raise EcosumoError(f"interrupted: {done} of {len(tasks)} batches are saved in {out_dir}; "
+                           "continue with: ecosumo run SCENARIO --out DIR --resume") from None
+    bar.close()
+    t_sim = time.perf_counter() - t0
+    collect(scenario, out_dir, tasks)
+    manifest["timings_s"]["simulation"] = round(manifest["timings_s"].get("simulation", 0) + t_sim, 3)
+    t1 = time.perf_counter()
+    from ecosumo.analyze import analyze_results
+
+    analyze_results(out_dir, scenario, progress=progress)
+    manifest["timings_s"]["analysis"] = round(time.perf_counter() - t1, 3)
+    manifest["status"] = "complete"
+    manifest["finished_at"] = time.strftime("%Y-%m-%dT%H:%M:%S")
+    _write_json(out_dir / MANIFEST, manifest)
+    if report:
+        from ecosumo.report import write_report
+
+        t2 = time.perf_counter()
+        write_report(out_dir)
+        manifest["timings_s"]["report"] = round(time.perf_counter() - t2, 3)
+        _write_json(out_dir / MANIFEST, manifest)
+    return out_dir
+
+
+def _progress(total: int, done: int, enabled: bool, name: str):
+    from tqdm import tqdm
+
+    return tqdm(total=total, initial=done, desc=f"{name}: batches", unit="batch",
+                disable=not enabled, file=sys.stderr, dynamic_ncols=True)
+
+
+def collect(scenario: Scenario, out_dir: Path, tasks: list[BatchTask]) -> None:
+    """Merge batch files into drivers.parquet / test_drivers.parquet, envelopes, trajectories."""
+    from ecosumo.requirement import apply_requirement
+
+    for group, name in (("train", "drivers.parquet"), ("test", "test_drivers.parquet")):
+        paths = [t.path for t in tasks if t.group == group]
+        if not paths:
+            continue
+        df = pd.concat([pd.read_parquet(p) for p in paths], ignore_index=True)
+        df = apply_requirement(df, scenario)
+        df.insert(0, "scenario", df["traffic"] + "/" + df["vehicle"])
+        df = df.sort_values(["traffic", "vehicle", "driver"], kind="stable").reset_index(drop=True)
+        df.to_parquet(out_dir / name, index=False)
+    env_dir = out_dir / "envelopes"
+    env_dir.mkdir(exist_ok=True)
+    for spec in scenario.traffic:
+        parts = [t.path.with_suffix(".envelope.npz") for t in tasks
+                 if t.group == "train" and t.traffic["name"] == spec.name]
+        merge_envelopes(parts, env_dir / f"{spec.name}.npz")
+        trajs = [t.path.with_suffix(".traj.npz") for t in tasks
+                 if t.group == "train" and t.traffic["name"] == spec.name and t.save_trajectories]
+        if trajs:
+            traj_dir = out_dir / "trajectories"
+            traj_dir.mkdir(exist_ok=True)
+            merge_trajectories(trajs, traj_dir / f"{spec.name}.npz")
+
+
+def merge_envelopes(parts: list[Path], out: Path) -> None:
+    loaded = [np.load(p) for p in parts]
+    first = loaded[0]
+    n = sum(int(x["n"]) for x in loaded)
+    v_sum = sum(x["v_sum"] for x in loaded)
+    v_sq = sum(x["v_sq"] for x in loaded)
+    mean = v_sum / n
+    np.savez(out, time_s=first["time_s"], leader_speed_m_s=first["leader_speed_m_s"],
+             leader_position_m=first["leader_position_m"],
+             v_min=np.min([x["v_min"] for x in loaded], axis=0),
+             v_max=np.max([x["v_max"] for x in loaded], axis=0), v_mean=mean,
+             v_std=np.sqrt(np.maximum(v_sq / n - mean**2, 0.0)), n=np.array(n),
+             sample_speed=first["sample_speed"], sample_position=first["sample_position"],
+             sample_driver=first["sample_driver"])
+
+
+def merge_trajectories(parts: list[Path], out: Path) -> None:
+    loaded = [np.load(p) for p in parts]
+    per_driver = ("speed_m_s", "position_m", "gap_m", "a_m_s2", "b_m_s2", "T_s", "s0_m", "driver")
+    arrays = {k: loaded[0][k] for k in ("time_s", "leader_speed_m_s", "leader_position_m")}
+    arrays.update({k: np.concatenate([x[k] for x in loaded]) for k in per_driver})
+    np.savez(out, **arrays)

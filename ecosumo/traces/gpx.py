@@ -1,0 +1,299 @@
+"""Reader for GPX 1.1 tracks (lat, lon, time, optional ele): speed and distance from positions.
+
+Distances between fixes are geodesics on the WGS84 ellipsoid (Vincenty's inverse formula, which
+agrees with Karney's algorithm to well under a millimetre for points this close). Speed at a fix is
+the distance over the two segments around it divided by their time (a central difference; one-sided
+at the ends).
+
+Position faults the reader repairs (counted in ``meta["repairs"]``), because no speed can be
+taken from positions without it -- see :func:`repair_held_positions`:
+
+- *Dropout*: while the receiver has no new fix it repeats the last position, and the next real
+  fix catches up with a jump (Munich, t = 533 -> 534 s; and the ~470 m jump at t = 619 -> 620 s
+  after a no-fix period of 33 s). The distance of the jump is spread evenly over the time since
+  the last real fix (``dropouts``, ``dropout_fixes``).
+- *Held stop*: at low speed receivers pin the position (static hold) and release it a few
+  seconds after the car has moved off, again with a catch-up jump (Munich, four stops at lights).
+  The car is kept at rest and made to start, at constant acceleration, just late enough to cover
+  the jump with the speed it has after the release (``held_stops``, ``held_stop_fixes``).
+
+Repeated positions followed by a short first step (a start from rest) are real standstills and
+are kept. The repairs move distance in time only: the path length is unchanged.
+
+Everything else (implausible speeds or accelerations, elevation smoothing, rest at the ends,
+resampling) is a separate step in :mod:`ecosumo.traces.clean` / :mod:`ecosumo.traces.resample`.
+The elevation profile is the raw GPS altitude against the trace's own (trapezoidal) distance.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import os
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+
+from ecosumo.errors import InputError
+from ecosumo.traces.csv import check_samples, profile_from_samples
+from ecosumo.traces.trace import Trace
+
+#: WGS84 semi-major axis [m] and flattening.
+WGS84_A_M = 6378137.0
+WGS84_F = 1 / 298.257223563
+#: Highest acceleration [m/s2] of a car starting from rest, for telling a dropout from a stop:
+#: in one interval dt it covers at most 0.5 * a * dt**2 (2 m in 1 s) plus GPS scatter.
+START_ACCEL_M_S2 = 4.0
+#: GPS position scatter allowed on the first step after a standstill [m].
+POSITION_SCATTER_M = 2.0
+#: Below this speed [m/s] (~11 km/h) a receiver's static hold may pin the position (see
+#: :func:`repair_held_positions`).
+HOLD_SPEED_M_S = 3.0
+
+
+def geodesic_distance_m(lat1_deg, lon1_deg, lat2_deg, lon2_deg) -> np.ndarray:
+    """Distance [m] on the WGS84 ellipsoid between points (Vincenty's inverse formula).
+
+    Parameters
+    ----------
+    lat1_deg, lon1_deg, lat2_deg, lon2_deg : array_like [deg]
+        Geodetic latitudes and longitudes (broadcast together).
+
+    Returns
+    -------
+    ndarray [m]
+        Geodesic distance; 0 for identical points.
+
+    Notes
+    -----
+    T. Vincenty, "Direct and inverse solutions of geodesics on the ellipsoid with application of
+    nested equations", Survey Review 23 (176), 1975, pp. 88-93. Iterated until the longitude on
+    the auxiliary sphere changes by less than 1e-12 rad (sub-millimetre). It does not converge for
+    nearly antipodal points, which consecutive GPS fixes never are; those raise ``ValueError``.
+    """
+    a, f = WGS84_A_M, WGS84_F
+    b = a * (1 - f)
+    lat1, lat2 = np.radians(np.asarray(lat1_deg, float)), np.radians(np.asarray(lat2_deg, float))
+    big_l = np.radians(np.asarray(lon2_deg, float) - np.asarray(lon1_deg, float))
+    big_l = (big_l + np.pi) % (2 * np.pi) - np.pi
+    u1, u2 = np.arctan((1 - f) * np.tan(lat1)), np.arctan((1 - f) * np.tan(lat2))
+    su1, cu1, su2, cu2 = np.sin(u1), np.cos(u1), np.sin(u2), np.cos(u2)
+    lam = np.array(big_l, dtype=float, copy=True)
+    for _ in range(200):
+        sl, cl = np.sin(lam), np.cos(lam)
+        sin_sig = np.hypot(cu2 * sl, cu1 * su2 - su1 * cu2 * cl)
+        cos_sig = su1 * su2 + cu1 * cu2 * cl
+        sig = np.arctan2(sin_sig, cos_sig)
+        safe = np.where(sin_sig > 0, sin_sig, 1.0)
+        sin_alpha = np.where(sin_sig > 0, cu1 * cu2 * sl / safe, 0.0)
+        cos2_alpha = 1 - sin_alpha**2
+        cos_2sm = np.where(cos2_alpha > 0,
+                           cos_sig - 2 * su1 * su2 / np.where(cos2_alpha > 0, cos2_alpha, 1.0),
+                           0.0)  # equatorial line
+        c = f / 16 * cos2_alpha * (4 + f * (4 - 3 * cos2_alpha))
+        lam_prev = lam
+        lam = big_l + (1 - c) * f * sin_alpha * (
+            sig + c * sin_sig * (cos_2sm + c * cos_sig * (-1 + 2 * cos_2sm**2)))
+        if np.all(np.abs(lam - lam_prev) < 1e-12):
+            break
+    else:
+        raise ValueError("Vincenty's formula did not converge (nearly antipodal points)")
+    u_sq = cos2_alpha * (a**2 - b**2) / b**2
+    big_a = 1 + u_sq / 16384 * (4096 + u_sq * (-768 + u_sq * (320 - 175 * u_sq)))
+    big_b = u_sq / 1024 * (256 + u_sq * (-128 + u_sq * (74 - 47 * u_sq)))
+    d_sig = big_b * sin_sig * (cos_2sm + big_b / 4 * (
+        cos_sig * (-1 + 2 * cos_2sm**2)
+        - big_b / 6 * cos_2sm * (-3 + 4 * sin_sig**2) * (-3 + 4 * cos_2sm**2)))
+    return b * big_a * (sig - d_sig)
+
+
+def repair_held_positions(step_m: np.ndarray, t_s: np.ndarray, *,
+                          start_accel_m_s2: float = START_ACCEL_M_S2,
+                          scatter_m: float = POSITION_SCATTER_M,
+                          hold_speed_m_s: float = HOLD_SPEED_M_S) -> tuple[np.ndarray, dict]:
+    """Cumulative distance [m] at each fix with held (repeated) positions repaired.
+
+    A run of fixes i+1..j that repeat fix i and end in a jump D = step j (fix j -> j+1) is:
+
+    1. a real standstill if D <= 0.5 * ``start_accel_m_s2`` * dt_j**2 + ``scatter_m`` (a car
+       from rest gets no further in one interval): kept;
+    2. a *held stop* if the car was slow when the position froze (speed of the step before the
+       run < ``hold_speed_m_s``) and the jump fits a start from rest inside the run (mean speed
+       over the run u = D / (t_{j+1} - t_i) <= half the speed after the release): receivers pin
+       the position at low speed and release it late. The car is put at rest until
+       t_s = t_{j+1} - 2 D / v_after, then accelerating uniformly to v_after at the release;
+    3. otherwise a *dropout* (no fix while moving): distance is spread uniformly in time over
+       t_i .. t_{j+1} (constant speed u).
+
+    Parameters
+    ----------
+    step_m : ndarray [m]
+        Geodesic distance from fix k to fix k + 1.
+    t_s : ndarray [s]
+        Fix times (strictly increasing).
+
+    Returns
+    -------
+    distance_m : ndarray [m]
+        Cumulative distance at each fix; the total is unchanged.
+    counts : dict
+        ``dropouts`` and ``dropout_fixes``, ``held_stops`` and ``held_stop_fixes``.
+    """
+    s = np.concatenate([[0.0], np.cumsum(step_m)])
+    dt = np.diff(t_s)
+    counts = {"dropouts": 0, "dropout_fixes": 0, "held_stops": 0, "held_stop_fixes": 0}
+    i = 0
+    while i < step_m.size:
+        if step_m[i] > 0:
+            i += 1
+            continue
+        j = i
+        while j < step_m.size and step_m[j] == 0:
+            j += 1
+        # fixes i+1 .. j repeat fix i; step j (fix j -> j+1) is the first move, if any
+        if j == step_m.size or step_m[j] <= 0.5 * start_accel_m_s2 * dt[j] ** 2 + scatter_m:
+            i = j
+            continue
+        jump = step_m[j]
+        span = t_s[j + 1] - t_s[i]
+        u = jump / span
+        v_before = step_m[i - 1] / dt[i - 1] if i > 0 else 0.0
+        v_after = step_m[j + 1] / dt[j + 1] if j + 1 < step_m.size else u
+        held = slice(i + 1, j + 1)
+        if v_before < hold_speed_m_s and u <= 0.5 * v_after:
+            tau = 2.0 * jump / v_after
+            frac = np.clip((t_s[held] - (t_s[j + 1] - tau)) / tau, 0.0, 1.0)
+            s[held] = s[i] + jump * frac**2
+            kind = "held_stop"
+        else:
+            s[held] = s[i] + u * (t_s[held] - t_s[i])
+            kind = "dropout"
+        counts[kind + "s"] += 1
+        counts[kind + "_fixes"] += j - i
+        i = j
+    return s, counts
+
+
+def _parse_time(text: str | None, where: str) -> float:
+    if not text or not text.strip():
+        raise InputError(where, "trkpt has no <time>", "every track point needs a time")
+    s = text.strip()
+    try:
+        t = dt.datetime.fromisoformat(s[:-1] + "+00:00" if s.endswith("Z") else s)
+    except ValueError:
+        raise InputError(where, f"not an ISO 8601 time: {s!r}") from None
+    if t.tzinfo is None:
+        t = t.replace(tzinfo=dt.timezone.utc)  # GPX times are UTC unless an offset is given
+    return t.timestamp()
+
+
+def _float_attr(el: ET.Element, name: str, where: str, lo: float, hi: float) -> float:
+    raw = el.get(name)
+    try:
+        value = float(raw)
+    except (TypeError, ValueError):
+        raise InputError(where, f"{name} is missing or not a number ({raw!r})") from None
+    if not (lo <= value <= hi):
+        raise InputError(where, f"{name} = {value} is outside [{lo}, {hi}]")
+    return value
+
+
+def read_gpx_points(path: str | os.PathLike) -> dict:
+    """The track points of a GPX file: ``lat``, ``lon`` [deg], ``time`` (POSIX s), ``ele`` [m]
+    (NaN where missing) and ``start`` (ISO time of the first point), in file order, all track
+    segments joined.
+
+    Raises
+    ------
+    InputError
+        Unreadable or malformed XML (line and column named), no track points, a point without
+        lat/lon/time or with bad values (point number named).
+    """
+    path = Path(path)
+    where = str(path)
+    try:
+        root = ET.parse(path).getroot()
+    except FileNotFoundError:
+        raise InputError(where, "file not found", "check the path") from None
+    except ET.ParseError as exc:
+        line, col = exc.position
+        raise InputError(f"{where}, line {line}, column {col}", f"malformed XML ({exc})",
+                         "the file must be well-formed GPX 1.1") from None
+    points = [el for el in root.iter() if el.tag.rsplit("}", 1)[-1] == "trkpt"]
+    if not points:
+        raise InputError(where, "no <trkpt> track points", "give a GPX track (trk/trkseg/trkpt)")
+    lat, lon, time, ele = (np.empty(len(points)) for _ in range(4))
+    first_text = None
+    for k, el in enumerate(points):
+        at = f"{where}, point {k + 1}"
+        lat[k] = _float_attr(el, "lat", at, -90.0, 90.0)
+        lon[k] = _float_attr(el, "lon", at, -180.0, 180.0)
+        children = {c.tag.rsplit("}", 1)[-1]: c.text for c in el}
+        time[k] = _parse_time(children.get("time"), at)
+        first_text = first_text or children.get("time")
+        try:
+            ele[k] = float(children["ele"]) if children.get("ele") else np.nan
+        except ValueError:
+            raise InputError(at, f"ele is not a number ({children['ele']!r})") from None
+    start = dt.datetime.fromtimestamp(time[0], dt.timezone.utc).isoformat()
+    return {"lat": lat, "lon": lon, "time": time, "ele": ele, "start": start,
+            "start_as_written": first_text.strip()}
+
+
+def central_speed_m_s(step_m: np.ndarray, t_s: np.ndarray) -> np.ndarray:
+    """Speed at each fix [m/s]: distance over the two neighbouring segments / their time span."""
+    if step_m.size == 0:
+        return np.zeros(t_s.size)
+    v = np.empty(t_s.size)
+    v[1:-1] = (step_m[:-1] + step_m[1:]) / (t_s[2:] - t_s[:-2])
+    v[0] = step_m[0] / (t_s[1] - t_s[0])
+    v[-1] = step_m[-1] / (t_s[-1] - t_s[-2])
+    return v
+
+
+def read_gpx(path: str | os.PathLike, *, name: str | None = None) -> Trace:
+    """Read a GPX 1.1 track as a Trace on its raw fix times (not resampled, not smoothed).
+
+    Parameters
+    ----------
+    path : path
+        The GPX file.
+    name : str, optional
+        Trace name (default: the file stem).
+
+    Returns
+    -------
+    Trace
+        Times of the fixes from the first [s] (Munich 1 s, Bremen ~5 s), speed by central
+        differences of the repaired geodesic distance (their trapezoidal integral is exactly the
+        path length), and -- if every point has ``ele`` --
+        the raw altitude against the trace's distance. ``meta``: ``start`` (ISO UTC),
+        ``path_length_m`` (geodesic sum over the fixes: the track's length), ``fixes``,
+        ``repairs`` (from :func:`repair_held_positions`) and ``repaired_gaps`` (dropouts plus
+        held stops).
+
+    Raises
+    ------
+    InputError
+        Malformed XML, missing or bad point values, duplicate or non-monotonic times, or a speed
+        that is negative, NaN or absurd after the repairs (file and point named).
+    """
+    path = Path(path)
+    where = str(path)
+    pts = read_gpx_points(path)
+    t = pts["time"] - pts["time"][0]
+    labels = [f"point {k + 1}" for k in range(t.size)]
+    check_samples(where, t, np.zeros_like(t), labels)  # times: >= 2, finite, strictly increasing
+    step = geodesic_distance_m(pts["lat"][:-1], pts["lon"][:-1], pts["lat"][1:], pts["lon"][1:])
+    s_m, counts = repair_held_positions(step, t)
+    speed = central_speed_m_s(np.diff(s_m), t)
+    check_samples(where, t, speed, labels)
+    meta = {"start": pts["start"], "start_as_written": pts["start_as_written"],
+            "fixes": int(t.size), "path_length_m": float(step.sum()),
+            "repairs": counts, "repaired_gaps": counts["dropouts"] + counts["held_stops"]}
+    trace = Trace(name=name or path.stem, time_s=t, speed_m_s=speed, source=where, meta=meta)
+    if np.all(np.isfinite(pts["ele"])):
+        pd_, pz = profile_from_samples(trace.distance_m, pts["ele"])
+        if pd_.size >= 2:
+            trace = trace.replace(profile_distance_m=pd_, profile_elevation_m=pz)
+    return trace

@@ -1,0 +1,148 @@
+"""One entry point for every trace file: :func:`load_traces` picks the reader by file type."""
+
+from __future__ import annotations
+
+import csv
+import os
+import re
+from pathlib import Path
+
+from ecosumo.errors import InputError
+from ecosumo.traces.csv import read_cycle_csv
+from ecosumo.traces.gpx import read_gpx
+from ecosumo.traces.logger import DAY_FILE_RE, TRIPS_FILE, read_cmap_trips, select_trip
+from ecosumo.traces.trace import Trace
+
+
+def _csv_header(path: Path) -> list[str]:
+    try:
+        with open(path, newline="", encoding="utf-8-sig") as fh:
+            return [h.strip() for h in next(csv.reader(fh), [])]
+    except (OSError, UnicodeDecodeError, csv.Error) as exc:
+        raise InputError(str(path), f"cannot read the file ({exc})") from None
+
+
+def _kind(path: Path) -> str:
+    if path.is_dir():
+        if (path / TRIPS_FILE).exists():
+            return "cmap"
+        raise InputError(str(path), f"directory without {TRIPS_FILE}",
+                         "give a CMAP logger directory, a .csv cycle or a .gpx track")
+    if not path.exists():
+        raise InputError(str(path), "file not found", "check the path")
+    suffix = path.suffix.lower()
+    if suffix == ".gpx":
+        return "gpx"
+    if suffix == ".csv":
+        if path.name == TRIPS_FILE:
+            return "cmap"
+        header = _csv_header(path)
+        if "timestamp" in header and "speed_mph" in header:
+            return "cmap"
+        if DAY_FILE_RE.match(path.name) and (path.parent / TRIPS_FILE).exists() and not header:
+            return "cmap"  # an empty day file: let the logger reader say so
+        return "cycle"
+    raise InputError(str(path), f"unknown trace file type {suffix or '(none)'}",
+                     "give a .csv (time_s,speed_mps or CMAP logger), a CMAP directory or a .gpx")
+
+
+def parse_trip(trip: int | str, traces: list[Trace], where: str) -> Trace:
+    """One trace of ``traces`` by a trip selector (see :func:`load_traces`)."""
+    if isinstance(trip, int) or (isinstance(trip, str) and trip.strip().isdigit()):
+        n = int(trip)
+        if not 1 <= n <= len(traces):
+            raise InputError(where, f"trip {n} does not exist: there are {len(traces)} trip(s)",
+                             f"give --trip between 1 and {len(traces)}")
+        return traces[n - 1]
+    words = str(trip).replace(",", " ").split()
+    day = period = None
+    nth = 1
+    for w in words:
+        lw = w.lower()
+        if re.fullmatch(r"\d{4}-\d{2}-\d{2}", lw) or lw in (
+                "monday", "tuesday", "wednesday", "thursday", "friday", "saturday", "sunday"):
+            day = lw
+        elif re.fullmatch(r"#?\d+", lw):
+            nth = int(lw.lstrip("#"))
+        elif lw in ("the", "trip"):
+            continue
+        else:
+            period = lw
+    return select_trip(traces, day=day, period=period, nth=nth)
+
+
+def load_traces(path: str | os.PathLike, *, trip: int | str | None = None) -> list[Trace]:
+    """Read the trace(s) in a file or directory, as read (not cleaned, not resampled).
+
+    Parameters
+    ----------
+    path : path
+        - a ``.gpx`` track -> one trace (:func:`ecosumo.traces.gpx.read_gpx`);
+        - a CMAP logger directory, its ``trips.csv``, or a ``YYYY-MM-DD.csv`` day file (a CSV
+          with ``timestamp`` and ``speed_mph`` columns) -> its trips in time order, gaps filled
+          (:func:`ecosumo.traces.logger.read_cmap_trips`);
+        - any other ``.csv`` -> one cycle ``time_s,speed_mps[,elevation_m|grade]``
+          (:func:`ecosumo.traces.csv.read_cycle_csv`).
+    trip : int or str, optional
+        Keep one trace. An int (or digit string) N is the 1-based index into the list this
+        function returns for ``path`` (so ``--trip 1`` is the first trip; for a single-trace file
+        only 1 is valid). A string selects by start time:
+        ``"2007-05-24 afternoon"``, ``"Thursday afternoon"``, ``"Thursday 15:31"``,
+        ``"Friday morning 2"`` (a day as date or weekday, a part of the day -- night, morning,
+        afternoon, evening -- or HH:MM, and optionally which match, 1-based); see
+        :func:`ecosumo.traces.logger.select_trip`.
+
+    Returns
+    -------
+    list of Trace
+
+    Raises
+    ------
+    InputError
+        Unknown file type, a bad file (from the reader), or a trip that does not exist.
+    """
+    path = Path(path)
+    kind = _kind(path)
+    if kind == "gpx":
+        traces = [read_gpx(path)]
+    elif kind == "cmap":
+        traces = read_cmap_trips(path)
+    else:
+        traces = [read_cycle_csv(path)]
+    if trip is None:
+        return traces
+    return [parse_trip(trip, traces, str(path))]
+
+
+def select_trace(path: str | os.PathLike, *, trip: int | str | None = None,
+                 date: str | None = None, period: str | None = None, nth: int = 1) -> Trace:
+    """Exactly one trace of a file: by 1-based ``trip`` index, or by ``date``/``period``.
+
+    Parameters
+    ----------
+    path : path
+        Anything :func:`load_traces` reads.
+    trip : int or str, optional
+        As in :func:`load_traces` (1-based index into its list, or a selector string).
+    date, period, nth : optional
+        ``select_trip(traces, day=date, period=period, nth=nth)``: a date ``YYYY-MM-DD`` or
+        weekday, a part of the day (``morning``, ``afternoon``, ...) or ``HH:MM``, and which match.
+
+    Raises
+    ------
+    InputError
+        Both ``trip`` and ``date``/``period`` given, nothing matches, or the file holds several
+        traces and no selection was given.
+    """
+    if trip is not None and (date is not None or period is not None):
+        raise InputError(str(path), "give either trip or date/period, not both")
+    traces = load_traces(path)
+    if trip is not None:
+        return parse_trip(trip, traces, str(path))
+    if date is not None or period is not None:
+        return select_trip(traces, day=date, period=period, nth=nth)
+    if len(traces) != 1:
+        raise InputError(str(path), f"holds {len(traces)} trips; choose one",
+                         "give trip = N (1-based) or date and period, e.g. "
+                         "date = \"2007-05-24\", period = \"afternoon\"")
+    return traces[0]

@@ -1,0 +1,275 @@
+"""Reader for the CMAP 2007 Travel Tracker logger files (via NREL TSDC, as shipped in FASTSim).
+
+A vehicle's directory holds one day file per day, ``YYYY-MM-DD.csv`` with columns ``timestamp``
+(local time, 1 s), ``cycle_sec``, ``timestep`` (s since the previous row), ``speed_mph`` and
+``accel_meters_ps``, and ``trips.csv`` with one row per trip (``start_ts``, ``end_ts``,
+``distance_total`` in miles and many summary columns). Only ``timestamp`` and ``speed_mph`` are
+used: ``cycle_sec`` wraps around (it is a 16-bit counter) and ``timestep`` repeats the timestamps.
+
+A trip is every logged sample with ``start_ts <= timestamp <= end_ts``. Its missing seconds are
+filled with :func:`ecosumo.traces.clean.fill_gaps` (zero while stationary, linear while moving;
+counted in meta). Linear filling leaves the trapezoidal distance unchanged, and that distance is
+what ``trips.csv`` reports: ``distance_total`` equals the trapezoidal integral of the logged speeds
+with gaps bridged linearly.
+"""
+
+from __future__ import annotations
+
+import csv
+import datetime as dt
+import os
+import re
+from pathlib import Path
+
+import numpy as np
+
+from ecosumo.errors import InputError
+from ecosumo.traces.clean import fill_gaps
+from ecosumo.traces.csv import check_samples, read_columns
+from ecosumo.traces.trace import Trace
+
+#: Exact conversion of the logger's mph [m/s per mph].
+M_S_PER_MPH = 0.44704
+#: Exact conversion of trips.csv's miles [m per mile].
+M_PER_MILE = 1609.344
+TRIPS_FILE = "trips.csv"
+DAY_FILE_RE = re.compile(r"^\d{4}-\d{2}-\d{2}\.csv$")
+#: Start hours (local, inclusive) of the parts of a day used by :func:`select_trip`.
+PERIODS = {"night": (0, 5), "morning": (5, 12), "afternoon": (12, 18), "evening": (18, 24)}
+WEEKDAYS = ("monday", "tuesday", "wednesday", "thursday", "friday", "saturday", "sunday")
+
+
+def _parse_ts(text: str, where: str) -> dt.datetime:
+    try:
+        return dt.datetime.fromisoformat(text.strip())
+    except ValueError:
+        raise InputError(where, f"not a timestamp: {text!r}", "use YYYY-MM-DD HH:MM:SS") from None
+
+
+def read_logger_day(path: str | os.PathLike) -> tuple[np.ndarray, np.ndarray]:
+    """Timestamps and speeds of one logger day file.
+
+    Returns
+    -------
+    timestamps : ndarray of datetime64[s]
+        Local time of each row.
+    speed_m_s : ndarray [m/s]
+        Speed of each row (converted from mph).
+
+    Raises
+    ------
+    InputError
+        Empty file, missing ``timestamp``/``speed_mph`` column, bad timestamp or number, NaN,
+        duplicate or non-monotonic timestamps, negative or absurd speed (file and line named).
+    """
+    path = Path(path)
+    where = str(path)
+    cols, lines = _read_logger_columns(path)
+    stamps, speed_mph = cols
+    labels = [f"line {n}" for n in lines]
+    secs = (stamps - stamps[0]).astype("timedelta64[s]").astype(float)
+    speed = speed_mph * M_S_PER_MPH
+    check_samples(where, secs, speed, labels)
+    return stamps, speed
+
+
+def _read_logger_columns(path: Path) -> tuple[tuple[np.ndarray, np.ndarray], list[int]]:
+    where = str(path)
+    # read_columns handles numbers; the timestamp column is read separately as text.
+    nums, lines = read_columns(path, ("speed_mph",))
+    with open(path, newline="", encoding="utf-8-sig") as fh:
+        reader = csv.reader(fh)
+        header = [h.strip() for h in next(reader)]
+        if "timestamp" not in header:
+            raise InputError(where, "missing column timestamp", "a CMAP logger day file needs "
+                             "timestamp,speed_mph")
+        j = header.index("timestamp")
+        texts = [row[j] for row in reader if row and any(c.strip() for c in row)]
+    try:
+        stamps = np.array([s.strip() for s in texts], dtype="datetime64[s]")
+    except ValueError:  # find the bad one for the message
+        for text, line in zip(texts, lines):
+            _parse_ts(text, f"{where}, line {line}")
+        raise InputError(where, "unreadable timestamps") from None
+    return (stamps, nums["speed_mph"]), lines
+
+
+def read_trips_table(path: str | os.PathLike) -> list[dict]:
+    """Rows of a CMAP ``trips.csv``: ``row`` (0-based), ``start``, ``end`` (datetime),
+    ``distance_m`` (from ``distance_total`` in miles) and ``day_id``.
+
+    Raises
+    ------
+    InputError
+        Missing file or column, bad timestamp or number, end before start (file and line named).
+    """
+    path = Path(path)
+    where = str(path)
+    try:
+        with open(path, newline="", encoding="utf-8-sig") as fh:
+            reader = csv.DictReader(fh)
+            fields = reader.fieldnames or []
+            missing = [c for c in ("start_ts", "end_ts", "distance_total") if c not in fields]
+            if not fields:
+                raise InputError(where, "empty file", "give the CMAP trips.csv")
+            if missing:
+                raise InputError(where, f"missing column(s) {', '.join(missing)}",
+                                 "a CMAP trips.csv needs start_ts,end_ts,distance_total")
+            rows = []
+            for k, rec in enumerate(reader):
+                at = f"{where}, line {reader.line_num}"
+                start, end = _parse_ts(rec["start_ts"], at), _parse_ts(rec["end_ts"], at)
+                if end <= start:
+                    raise InputError(at, f"trip ends ({end}) before it starts ({start})")
+                try:
+                    miles = float(rec["distance_total"])
+                except (TypeError, ValueError):
+                    raise InputError(at, f"distance_total is not a number: "
+                                     f"{rec['distance_total']!r}") from None
+                rows.append({"row": k, "start": start, "end": end,
+                             "distance_m": miles * M_PER_MILE, "day_id": rec.get("day_id")})
+    except FileNotFoundError:
+        raise InputError(where, "file not found", "check the path") from None
+    if not rows:
+        raise InputError(where, "no trips in the table", "give the CMAP trips.csv")
+    return rows
+
+
+def _trip_trace(row: dict, stamps: np.ndarray, speed: np.ndarray, day_file: Path,
+                trips_file: Path, first_day: dt.date, trip_of_day: int) -> Trace:
+    lo, hi = np.datetime64(row["start"], "s"), np.datetime64(row["end"], "s")
+    sel = (stamps >= lo) & (stamps <= hi)
+    if sel.sum() < 2:
+        raise InputError(f"{trips_file}, line {row['row'] + 2}",
+                         f"trip {row['start']} - {row['end']} has {int(sel.sum())} logged "
+                         f"sample(s) in {day_file.name}", "check the day file belongs to trips.csv")
+    ts = stamps[sel]
+    t = (ts - ts[0]).astype("timedelta64[s]").astype(float)
+    start = ts[0].astype(dt.datetime)
+    meta = {
+        "start": start.isoformat(), "weekday": start.strftime("%A"),
+        "day_index": (start.date() - first_day).days, "trip_of_day": trip_of_day,
+        "trips_csv_row": row["row"], "trips_csv_day_id": row["day_id"],
+        "trips_csv_distance_m": row["distance_m"], "logged_samples": int(sel.sum()),
+        "day_file": str(day_file), "repairs": {}, "repaired_gaps": 0,
+    }
+    raw = Trace(name=start.strftime("%Y-%m-%d %H:%M:%S"), time_s=t, speed_m_s=speed[sel],
+                source=str(day_file), meta=meta)
+    return fill_gaps(raw)
+
+
+def _locate(path: Path) -> tuple[Path, Path, str | None]:
+    """(directory, trips.csv, only-this-day or None) for a directory, trips.csv or a day file."""
+    if path.is_dir():
+        return path, path / TRIPS_FILE, None
+    if path.name == TRIPS_FILE:
+        return path.parent, path, None
+    if DAY_FILE_RE.match(path.name):
+        return path.parent, path.parent / TRIPS_FILE, path.stem
+    raise InputError(str(path), "not a CMAP directory, trips.csv or YYYY-MM-DD.csv day file")
+
+
+def read_cmap_trips(directory_or_trips_csv: str | os.PathLike) -> list[Trace]:
+    """Every trip of a CMAP vehicle's logger files, in time order, gaps filled.
+
+    Parameters
+    ----------
+    directory_or_trips_csv : path
+        The vehicle's directory, its ``trips.csv``, or one ``YYYY-MM-DD.csv`` day file (then only
+        that day's trips, still cut by the ``trips.csv`` beside it).
+
+    Returns
+    -------
+    list of Trace
+        One per trip, named ``"YYYY-MM-DD HH:MM:SS"`` (its start), on the logger's 1 s grid from
+        0. ``meta``: ``start`` (ISO local time), ``weekday`` (``"Thursday"``), ``day_index``
+        (days since the first trip's day, 0-based), ``trip_of_day`` (1-based), ``trips_csv_row``
+        (0-based data row), ``trips_csv_distance_m``, ``repaired_gaps`` and ``repairs`` (counts
+        from :func:`ecosumo.traces.clean.fill_gaps`).
+
+    Raises
+    ------
+    InputError
+        A missing trips.csv or day file, or any bad row in them (file and line named).
+    """
+    path = Path(directory_or_trips_csv)
+    if not path.exists():
+        raise InputError(str(path), "file or directory not found", "check the path")
+    directory, trips_file, only_day = _locate(path)
+    if not trips_file.exists():
+        raise InputError(str(trips_file), "file not found",
+                         "a CMAP logger directory needs its trips.csv to cut days into trips")
+    rows = sorted(read_trips_table(trips_file), key=lambda r: r["start"])
+    first_day = rows[0]["start"].date()
+    days: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+    traces: list[Trace] = []
+    per_day: dict[str, int] = {}
+    for row in rows:
+        day = row["start"].date().isoformat()
+        per_day[day] = per_day.get(day, 0) + 1
+        if only_day is not None and day != only_day:
+            continue
+        day_file = directory / f"{day}.csv"
+        if day not in days:
+            if not day_file.exists():
+                raise InputError(str(day_file), f"file not found (trips.csv line "
+                                 f"{row['row'] + 2} starts on {day})", "add the day file")
+            days[day] = read_logger_day(day_file)
+        traces.append(_trip_trace(row, *days[day], day_file, trips_file, first_day,
+                                  per_day[day]))
+    if only_day is not None and not traces:
+        raise InputError(str(path), f"{trips_file} lists no trip on {only_day}")
+    return traces
+
+
+def select_trip(traces: list[Trace], *, day: str | None = None, period: str | None = None,
+                nth: int = 1) -> Trace:
+    """One trip by day and part of the day, e.g. Thursday 2007-05-24, the afternoon trip.
+
+    Parameters
+    ----------
+    traces : list of Trace
+        Trips from :func:`read_cmap_trips`.
+    day : str, optional
+        ``"YYYY-MM-DD"`` or a weekday name (``"Thursday"``, case-insensitive).
+    period : str, optional
+        ``"night"`` (00-05 h), ``"morning"`` (05-12 h), ``"afternoon"`` (12-18 h), ``"evening"``
+        (18-24 h) by start time, or ``"HH:MM"`` (the trip starting in that minute).
+    nth : int
+        Which of the matching trips, 1-based, in time order (default the first: the afternoon
+        commute is the first trip that starts after noon).
+
+    Raises
+    ------
+    InputError
+        Nothing matches (the message lists the trips there are) or a bad ``day``/``period``.
+    """
+    def start(tr: Trace) -> dt.datetime:
+        return dt.datetime.fromisoformat(tr.meta["start"])
+
+    match = [tr for tr in traces if tr.meta.get("start")]
+    if day is not None:
+        d = day.strip().lower()
+        if d in WEEKDAYS:
+            match = [tr for tr in match if start(tr).strftime("%A").lower() == d]
+        elif re.fullmatch(r"\d{4}-\d{2}-\d{2}", d):
+            match = [tr for tr in match if start(tr).date().isoformat() == d]
+        else:
+            raise InputError(f"trip day {day!r}", "not a date or weekday",
+                             "use YYYY-MM-DD or e.g. Thursday")
+    if period is not None:
+        p = period.strip().lower()
+        if p in PERIODS:
+            h0, h1 = PERIODS[p]
+            match = [tr for tr in match if h0 <= start(tr).hour < h1]
+        elif re.fullmatch(r"\d{1,2}:\d{2}", p):
+            match = [tr for tr in match if start(tr).strftime("%H:%M") == p.zfill(5)]
+        else:
+            raise InputError(f"trip period {period!r}", "not a part of the day or HH:MM",
+                             f"use one of {', '.join(PERIODS)} or HH:MM")
+    if not 1 <= nth <= len(match):
+        listing = ", ".join(f"{tr.meta['start']} ({tr.meta.get('weekday', '')})"
+                            for tr in traces if tr.meta.get("start"))
+        raise InputError(f"trip day={day} period={period} nth={nth}",
+                         f"{len(match)} trip(s) match", f"the trips are: {listing}")
+    return match[nth - 1]

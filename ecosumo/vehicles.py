@@ -1,0 +1,322 @@
+"""The vehicle catalogue: data/vehicles.toml loaded and validated into frozen dataclasses.
+
+A vehicle either carries its VT-CPFM-1 coefficients verbatim (e.g. the paper's Table 2) or is
+calibrated at load time from its physical data and EPA label mpg
+(:func:`ecosumo.physics.calibration.calibrate`). Any problem in the file raises one
+:class:`~ecosumo.errors.InputError` naming the file and the key.
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .errors import InputError
+from .physics import power as _power
+from .physics.calibration import MPG_TABLE_CYCLES, Calibration, calibrate, cycle_path
+from .physics.calibration import mpg_table as _mpg_table
+from .physics.calibration import schedule_fuel_l  # noqa: F401  (re-exported)
+
+#: The shipped catalogue.
+DEFAULT_VEHICLES_PATH = Path(__file__).resolve().parents[1] / "data" / "vehicles.toml"
+
+_COEFFICIENT_KEYS = ("alpha0", "alpha1", "alpha2")
+_CALIBRATION_KEYS = ("cylinders", "displacement_l", "city_mpg", "highway_mpg")
+_REQUIRED_KEYS = ("fuel", "mass_kg", "drag_coefficient", "frontal_area_m2")
+_OPTIONAL_POWER_KEYS = {
+    "rolling_coefficient": _power.ROLLING_COEFFICIENT,
+    "rolling_c1": _power.ROLLING_C1,
+    "rolling_c2": _power.ROLLING_C2,
+    "driveline_efficiency": _power.DRIVELINE_EFFICIENCY,
+}
+_TEXT_KEYS = ("description", "kind", "note")
+_ALLOWED_KEYS = frozenset(
+    _COEFFICIENT_KEYS + _CALIBRATION_KEYS + _REQUIRED_KEYS + _TEXT_KEYS
+    + tuple(_OPTIONAL_POWER_KEYS) + ("sumo_emission_classes", "sources")
+)
+_POSITIVE_KEYS = ("mass_kg", "drag_coefficient", "frontal_area_m2", "displacement_l",
+                  "city_mpg", "highway_mpg", "driveline_efficiency", "cylinders")
+
+
+@dataclass(frozen=True)
+class Fuel:
+    """A fuel: name and density [kg/L] (to convert litres to mass, e.g. against SUMO's mg)."""
+
+    name: str
+    density_kg_l: float
+
+
+@dataclass(frozen=True)
+class Vehicle:
+    """One catalogue vehicle: physical data, VT-CPFM-1 coefficients and provenance.
+
+    Attributes
+    ----------
+    name : str
+        Catalogue key (``accord``, ``f150_table2``, ...).
+    mass_kg, drag_coefficient, frontal_area_m2 : float
+        m [kg], C_D [-], A_f [m^2].
+    rolling_coefficient, rolling_c1, rolling_c2, driveline_efficiency : float
+        Power-model constants (defaults of :mod:`ecosumo.physics.power` unless the file sets them).
+    alpha0, alpha1, alpha2 : float
+        Eq. (5) coefficients [L/s], [L/(s kW)], [L/(s kW^2)].
+    coefficients_from : str
+        ``"file"`` (given verbatim) or ``"calibration"`` (computed at load time).
+    cylinders, displacement_l, city_mpg, highway_mpg : number or None
+        Engine data and EPA label mpg, where given.
+    fuel : Fuel
+    sumo_emission_classes : tuple of str
+        SUMO emission classes to compare against by default.
+    calibration : Calibration or None
+        Diagnostics when ``coefficients_from == "calibration"``.
+    sources : dict
+        Source of each value, as written in the file.
+    source_file : str
+        The TOML file.
+    """
+
+    name: str
+    description: str
+    kind: str
+    fuel: Fuel
+    mass_kg: float
+    drag_coefficient: float
+    frontal_area_m2: float
+    alpha0: float
+    alpha1: float
+    alpha2: float
+    coefficients_from: str
+    cylinders: int | None = None
+    displacement_l: float | None = None
+    city_mpg: float | None = None
+    highway_mpg: float | None = None
+    rolling_coefficient: float = _power.ROLLING_COEFFICIENT
+    rolling_c1: float = _power.ROLLING_C1
+    rolling_c2: float = _power.ROLLING_C2
+    driveline_efficiency: float = _power.DRIVELINE_EFFICIENCY
+    sumo_emission_classes: tuple[str, ...] = ()
+    note: str = ""
+    calibration: Calibration | None = field(default=None, compare=False, repr=False)
+    sources: dict = field(default_factory=dict, compare=False, repr=False)
+    source_file: str = field(default="", compare=False, repr=False)
+
+
+# --- loading ----------------------------------------------------------------------------------
+
+
+def _number(where: str, value, *, positive: bool = False) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise InputError(where, f"must be a number, got {value!r}", "write e.g. 1453 or 0.3")
+    x = float(value)
+    if not math.isfinite(x):
+        raise InputError(where, f"must be finite, got {value!r}")
+    if positive and x <= 0:
+        raise InputError(where, f"must be positive, got {value!r}", "give a value > 0")
+    return x
+
+
+def _text(where: str, value) -> str:
+    if not isinstance(value, str):
+        raise InputError(where, f"must be a string, got {value!r}", 'write it in quotes: "..."')
+    return value
+
+
+def _load_fuels(path: Path, doc: dict) -> dict[str, Fuel]:
+    fuels = doc.get("fuels")
+    if not isinstance(fuels, dict) or not fuels:
+        raise InputError(f"{path} [fuels]", "missing or empty",
+                         "add e.g. [fuels.petrol] with density_kg_l = 0.742")
+    out = {}
+    for name, table in fuels.items():
+        where = f"{path} [fuels.{name}]"
+        if not isinstance(table, dict):
+            raise InputError(where, "must be a table")
+        unknown = set(table) - {"density_kg_l", "sources"}
+        if unknown:
+            raise InputError(f"{where}.{sorted(unknown)[0]}", "unknown key",
+                             "allowed: density_kg_l, sources")
+        if "density_kg_l" not in table:
+            raise InputError(f"{where}.density_kg_l", "missing key", "add density_kg_l [kg/L]")
+        out[name] = Fuel(name, _number(f"{where}.density_kg_l", table["density_kg_l"],
+                                       positive=True))
+    return out
+
+
+def _calibration_cycles(path: Path, doc: dict) -> tuple[Path, Path]:
+    table = doc.get("calibration", {})
+    where = f"{path} [calibration]"
+    if not isinstance(table, dict):
+        raise InputError(where, "must be a table")
+    unknown = set(table) - {"city_cycle", "highway_cycle"}
+    if unknown:
+        raise InputError(f"{where}.{sorted(unknown)[0]}", "unknown key",
+                         "allowed: city_cycle, highway_cycle")
+    paths = []
+    defaults = (("city_cycle", cycle_path("udds")), ("highway_cycle", cycle_path("hwfet")))
+    for key, default in defaults:
+        if key in table:
+            p = path.parent / _text(f"{where}.{key}", table[key])
+            if not p.is_file():
+                raise InputError(f"{where}.{key}", f"file {p} not found",
+                                 "give a path relative to the vehicles file")
+            paths.append(p)
+        else:
+            paths.append(default)
+    return paths[0], paths[1]
+
+
+def _load_vehicle(name: str, table, path: Path, fuels: dict[str, Fuel],
+                  cycles: tuple[Path, Path]) -> Vehicle:
+    where = f"{path} [vehicles.{name}]"
+    if not isinstance(table, dict):
+        raise InputError(where, "must be a table", f"write [vehicles.{name}] with its keys")
+    unknown = sorted(set(table) - _ALLOWED_KEYS)
+    if unknown:
+        raise InputError(f"{where}.{unknown[0]}", "unknown key",
+                         f"allowed: {', '.join(sorted(_ALLOWED_KEYS))}")
+    for key in _REQUIRED_KEYS:
+        if key not in table:
+            raise InputError(f"{where}.{key}", "missing key", f"add {key} to [vehicles.{name}]")
+    values: dict = {}
+    for key in _POSITIVE_KEYS + _COEFFICIENT_KEYS + ("rolling_coefficient", "rolling_c1",
+                                                      "rolling_c2"):
+        if key in table:
+            values[key] = _number(f"{where}.{key}", table[key], positive=key in _POSITIVE_KEYS)
+    if "cylinders" in values:
+        if not isinstance(table["cylinders"], int):
+            raise InputError(f"{where}.cylinders", f"must be a whole number, got "
+                             f"{table['cylinders']!r}")
+        values["cylinders"] = int(table["cylinders"])
+    for key in _COEFFICIENT_KEYS:
+        if key in values and (values[key] < 0 or (key == "alpha0" and values[key] == 0)):
+            sign = "positive" if key == "alpha0" else "non-negative"
+            raise InputError(f"{where}.{key}", f"must be {sign}, got {table[key]!r}")
+    if values.get("driveline_efficiency", 0.5) > 1:
+        raise InputError(f"{where}.driveline_efficiency", "must be at most 1")
+    fuel_name = _text(f"{where}.fuel", table["fuel"])
+    if fuel_name not in fuels:
+        raise InputError(f"{where}.fuel", f"unknown fuel {fuel_name!r}",
+                         f"known fuels: {', '.join(sorted(fuels))}")
+    classes = table.get("sumo_emission_classes", [])
+    if not isinstance(classes, list) or not all(isinstance(c, str) for c in classes):
+        raise InputError(f"{where}.sumo_emission_classes", "must be a list of strings",
+                         'e.g. ["HBEFA4/PC_petrol_Euro-4"]')
+    sources = table.get("sources", {})
+    if not isinstance(sources, dict):
+        raise InputError(f"{where}.sources", "must be a table of key = \"source\"")
+
+    given = [k for k in _COEFFICIENT_KEYS if k in values]
+    power_params = {k: values.get(k, d) for k, d in _OPTIONAL_POWER_KEYS.items()}
+    cal = None
+    if given:
+        missing = [k for k in _COEFFICIENT_KEYS if k not in values]
+        if missing:
+            raise InputError(f"{where}.{missing[0]}", "missing key",
+                             "give all of alpha0, alpha1, alpha2, or none (then the vehicle is "
+                             "calibrated from cylinders, displacement_l, city_mpg, highway_mpg)")
+        coeffs = {k: values[k] for k in _COEFFICIENT_KEYS}
+        origin = "file"
+    else:
+        missing = [k for k in _CALIBRATION_KEYS if k not in values]
+        if missing:
+            raise InputError(f"{where}.{missing[0]}", "missing key",
+                             "without alpha0..alpha2 the vehicle is calibrated and needs "
+                             "cylinders, displacement_l, city_mpg and highway_mpg")
+        try:
+            cal = calibrate(
+                mass_kg=values["mass_kg"], drag_coefficient=values["drag_coefficient"],
+                frontal_area_m2=values["frontal_area_m2"], cylinders=values["cylinders"],
+                displacement_l=values["displacement_l"], city_mpg=values["city_mpg"],
+                highway_mpg=values["highway_mpg"], city_cycle=cycles[0],
+                highway_cycle=cycles[1], **power_params,
+            )
+        except InputError as exc:
+            raise InputError(where, f"calibration failed: {exc}", exc.fix) from None
+        coeffs = {"alpha0": cal.alpha0, "alpha1": cal.alpha1, "alpha2": cal.alpha2}
+        origin = "calibration"
+    return Vehicle(
+        name=name,
+        description=_text(f"{where}.description", table.get("description", "")),
+        kind=_text(f"{where}.kind", table.get("kind", "")),
+        note=_text(f"{where}.note", table.get("note", "")),
+        fuel=fuels[fuel_name],
+        mass_kg=values["mass_kg"],
+        drag_coefficient=values["drag_coefficient"],
+        frontal_area_m2=values["frontal_area_m2"],
+        cylinders=values.get("cylinders"),
+        displacement_l=values.get("displacement_l"),
+        city_mpg=values.get("city_mpg"),
+        highway_mpg=values.get("highway_mpg"),
+        coefficients_from=origin,
+        calibration=cal,
+        sumo_emission_classes=tuple(classes),
+        sources=dict(sources),
+        source_file=str(path),
+        **coeffs,
+        **power_params,
+    )
+
+
+def load_vehicles(path: str | Path | None = None) -> dict[str, Vehicle]:
+    """Load and validate a vehicle catalogue.
+
+    Parameters
+    ----------
+    path : path, optional
+        TOML file; default the shipped ``data/vehicles.toml``.
+
+    Returns
+    -------
+    dict[str, Vehicle]
+        In file order. Vehicles without coefficients are calibrated here.
+
+    Raises
+    ------
+    InputError
+        Unreadable file, invalid TOML, a missing or unknown key, a bad value; the message names
+        the file and the key.
+    """
+    p = Path(path) if path is not None else DEFAULT_VEHICLES_PATH
+    try:
+        with p.open("rb") as fh:
+            doc = tomllib.load(fh)
+    except OSError as exc:
+        raise InputError(str(p), f"cannot read vehicles file ({exc.strerror})",
+                         "give the path of a vehicles TOML file") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise InputError(str(p), f"invalid TOML: {exc}") from None
+    unknown = sorted(set(doc) - {"calibration", "fuels", "vehicles"})
+    if unknown:
+        raise InputError(f"{p} [{unknown[0]}]", "unknown table",
+                         "allowed top-level tables: calibration, fuels, vehicles")
+    fuels = _load_fuels(p, doc)
+    cycles = _calibration_cycles(p, doc)
+    vehicles = doc.get("vehicles")
+    if not isinstance(vehicles, dict) or not vehicles:
+        raise InputError(f"{p} [vehicles]", "missing or empty", "add a [vehicles.NAME] table")
+    return {name: _load_vehicle(name, t, p, fuels, cycles) for name, t in vehicles.items()}
+
+
+def get_vehicle(name: str, path: str | Path | None = None) -> Vehicle:
+    """One vehicle by name from :func:`load_vehicles` (InputError naming the known ones)."""
+    vehicles = load_vehicles(path)
+    if name not in vehicles:
+        p = Path(path) if path is not None else DEFAULT_VEHICLES_PATH
+        raise InputError(f"{p}", f"unknown vehicle {name!r}",
+                         f"known vehicles: {', '.join(vehicles)}")
+    return vehicles[name]
+
+
+# --- fuel economy on the EPA schedules ----------------------------------------------------------
+
+
+def mpg_table(
+    vehicles: Mapping[str, Vehicle] | Iterable[Vehicle] | None = None,
+    cycles: Iterable[str] = MPG_TABLE_CYCLES,
+    cycles_dir: str | Path | None = None,
+) -> list[dict]:
+    """:func:`ecosumo.physics.calibration.mpg_table`, by default of the shipped catalogue."""
+    return _mpg_table(load_vehicles() if vehicles is None else vehicles, cycles, cycles_dir)
