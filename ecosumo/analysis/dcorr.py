@@ -28,8 +28,8 @@ from __future__ import annotations
 
 import zlib
 from collections.abc import Mapping, Sequence
+from types import ModuleType
 
-import dcor
 import numpy as np
 
 from ecosumo.errors import InputError
@@ -40,6 +40,14 @@ FAST_METHOD = "mergesort"
 ALPHA_PAPER = 0.05
 #: Smallest sample the bias-corrected estimator accepts (it divides by n - 3).
 MIN_SAMPLES = 4
+
+
+def _dcor() -> ModuleType:
+    """dcor, imported on first use: its import JIT-compiles with numba (~10 s), which users of
+    the rest of ``ecosumo.analysis`` (quintic, GPR, KL) should not pay."""
+    import dcor
+
+    return dcor
 
 
 def _as_1d(values, where: str) -> np.ndarray:
@@ -82,7 +90,7 @@ def bias_corrected_dcor_sqr(x, y) -> float:
     x = _as_1d(x, "bias_corrected_dcor_sqr: x")
     y = _as_1d(y, "bias_corrected_dcor_sqr: y")
     _check_pair(x, y, "bias_corrected_dcor_sqr")
-    return float(dcor.u_distance_correlation_sqr(x, y, method=FAST_METHOD))  # Eqs. (8)-(9)
+    return float(_dcor().u_distance_correlation_sqr(x, y, method=FAST_METHOD))  # Eqs. (8)-(9)
 
 
 def _stream_for(name: str, seed: int) -> np.random.Generator:
@@ -126,11 +134,12 @@ def dcor_permutation_pvalue(x, y, *, num_resamples: int = 999,
         raise InputError("dcor_permutation_pvalue: num_resamples", f"got {num_resamples}",
                          "use at least 1 (999 for a publishable p-value)")
     gen = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
-    observed = float(dcor.u_distance_covariance_sqr(x, y, method=FAST_METHOD))
+    u_dcov_sqr = _dcor().u_distance_covariance_sqr
+    observed = float(u_dcov_sqr(x, y, method=FAST_METHOD))
     n_extreme = 0
     for _ in range(int(num_resamples)):
         y_perm = np.ascontiguousarray(y[gen.permutation(y.size)])
-        if dcor.u_distance_covariance_sqr(x, y_perm, method=FAST_METHOD) >= observed:
+        if u_dcov_sqr(x, y_perm, method=FAST_METHOD) >= observed:
             n_extreme += 1
     return observed, (n_extreme + 1.0) / (int(num_resamples) + 1.0)
 
@@ -167,7 +176,7 @@ def dcor_table(params: Mapping[str, np.ndarray], fuel, *, num_resamples: int = 9
     for name, values in params.items():
         x = _as_1d(values, f"dcor_table: params[{name!r}]")
         _check_pair(x, fuel, f"dcor_table: params[{name!r}]")
-        r_xy = float(dcor.u_distance_correlation_sqr(x, fuel, method=FAST_METHOD))  # Eq. (8)
+        r_xy = float(_dcor().u_distance_correlation_sqr(x, fuel, method=FAST_METHOD))  # Eq. (8)
         _, p_value = dcor_permutation_pvalue(x, fuel, num_resamples=num_resamples,
                                              rng=_stream_for(name, seed))
         rows.append({"parameter": name, "dcor": r_xy, "p_value": p_value, "n": int(x.size),
@@ -203,8 +212,9 @@ def dcor_convergence(params: Mapping[str, np.ndarray], fuel,
     for name, values in params.items():
         x = _as_1d(values, f"dcor_convergence: params[{name!r}]")
         _check_pair(x, fuel, f"dcor_convergence: params[{name!r}]")
-        out[name] = np.array([dcor.u_distance_correlation_sqr(x[:n], fuel[:n], method=FAST_METHOD)
-                              for n in sizes_arr], dtype=float)
+        out[name] = np.array([
+            _dcor().u_distance_correlation_sqr(x[:n], fuel[:n], method=FAST_METHOD)
+            for n in sizes_arr], dtype=float)
     return out
 
 

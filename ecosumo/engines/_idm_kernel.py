@@ -157,7 +157,8 @@ def leader_lane_motion(schedule_m_s, depart_pos_m, dt):
 @njit(cache=True, nogil=True)
 def advance(a, b, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, free_gap_guard,
             max_speed, lane_max, lane_end, delta, dt, iters, leader_speed, leader_back,
-            k_begin, k_end, speed, pos, colliding, collisions, out_speed, out_pos, pos_offset):
+            k_begin, k_end, speed, pos, colliding, collisions, out_speed, out_pos, pos_offset,
+            col0):
     """Advance every follower from row ``k_begin - 1`` to row ``k_end - 1``.
 
     Parameters (SI units; per-driver arrays [N])
@@ -174,8 +175,8 @@ def advance(a, b, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, fre
     speed, pos : [N] state of row ``k_begin - 1``, updated in place (lane coordinates).
     colliding : [N] bool, in collision at row ``k_begin - 1``; updated in place.
     collisions : [N] int64, collision onsets so far; incremented in place.
-    out_speed, out_pos : [N, k_end - k_begin] (or [N, 0] to keep nothing) rows written here;
-        positions are written minus ``pos_offset``.
+    out_speed, out_pos : [N, >= col0 + k_end - k_begin] (or [N, 0] to keep nothing): row k
+        goes to column ``k - k_begin + col0``; positions are written minus ``pos_offset``.
     """
     n = a.size
     keep = out_speed.shape[1] > 0
@@ -223,5 +224,5 @@ def advance(a, b, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, fre
                     collisions[i] += 1
                 colliding[i] = hit
                 if keep:
-                    out_speed[i, k - k_begin] = v_next
-                    out_pos[i, k - k_begin] = x - pos_offset
+                    out_speed[i, k - k_begin + col0] = v_next
+                    out_pos[i, k - k_begin + col0] = x - pos_offset

@@ -200,7 +200,8 @@ def _float_attr(el: ET.Element, name: str, where: str, lo: float, hi: float) -> 
 
 def read_gpx_points(path: str | os.PathLike) -> dict:
     """The track points of a GPX file: ``lat``, ``lon`` [deg], ``time`` (POSIX s), ``ele`` [m]
-    (NaN where missing) and ``start`` (ISO time of the first point), in file order, all track
+    (NaN where missing) and ``start`` (ISO time of the first point, with the file's UTC offset),
+    in file order, all track
     segments joined.
 
     Raises
@@ -235,7 +236,9 @@ def read_gpx_points(path: str | os.PathLike) -> dict:
             ele[k] = float(children["ele"]) if children.get("ele") else np.nan
         except ValueError:
             raise InputError(at, f"ele is not a number ({children['ele']!r})") from None
-    start = dt.datetime.fromtimestamp(time[0], dt.timezone.utc).isoformat()
+    s0 = first_text.strip()
+    start = dt.datetime.fromisoformat(s0[:-1] + "+00:00" if s0.endswith("Z") else s0)
+    start = (start if start.tzinfo else start.replace(tzinfo=dt.timezone.utc)).isoformat()
     return {"lat": lat, "lon": lon, "time": time, "ele": ele, "start": start,
             "start_as_written": first_text.strip()}
 
@@ -267,7 +270,7 @@ def read_gpx(path: str | os.PathLike, *, name: str | None = None) -> Trace:
         Times of the fixes from the first [s] (Munich 1 s, Bremen ~5 s), speed by central
         differences of the repaired geodesic distance (their trapezoidal integral is exactly the
         path length), and -- if every point has ``ele`` --
-        the raw altitude against the trace's distance. ``meta``: ``start`` (ISO UTC),
+        the raw altitude against the trace's distance. ``meta``: ``start`` (ISO, file's offset),
         ``path_length_m`` (geodesic sum over the fixes: the track's length), ``fixes``,
         ``repairs`` (from :func:`repair_held_positions`) and ``repaired_gaps`` (dropouts plus
         held stops).

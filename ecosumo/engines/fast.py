@@ -1,0 +1,251 @@
+"""A compiled re-implementation of SUMO 1.28's IDM, step for step: same inputs, same outputs.
+
+Each driver's follower replays the SUMO engine's pair (``ecosumo.engines.sumo``): inserted at
+rest ``s0`` behind the leader (row 0), then in step k the leader moves with ``schedule[k]`` while
+the follower's IDM plans from the leader's speed and back position of row k-1 (SUMO plans every
+vehicle before moving any). The arithmetic is SUMO's own, operation for operation
+(:mod:`ecosumo.engines._idm_kernel`): IDM sub-steps, the 1e-3 clamps, ``finalizeSpeed`` with
+comfortable and emergency deceleration, the ``NUMERICAL_EPS_SPEED`` clamp and the Euler position
+update, all in SUMO's lane coordinates (leader front at ``LEADER_DEPART_POS_M``), shifted to the
+engines' common frame at the end exactly as the SUMO engine does.
+
+Agreement with the SUMO engine (``tests/test_engines.py``): **bit-exact** -- speed, position,
+gap and acceleration differ by 0.0 -- on the CMAP afternoon commute of 2007-05-24 and the EPA
+UDDS at step 0.1 s and 1 s for drivers spanning Table 1 (a 0.2-2, b 1-3, T 0.8-2, s0 1-3,
+corners included), and on a leader that stops from 30 m/s in one step (emergency braking and
+collisions, which SUMO keeps as overlaps). Collision counts are SUMO's collision onsets.
+
+Two details are not exercised by those traces; the engine evaluates them where they could
+matter: the arrival bound of SUMO's final edge (``MSCFModel_IDM::freeSpeed`` with a gap of 1e6 m)
+never binds while the leader is slower than the lane limit and the bumper gap is below
+``1e5 * s0 / (v_lane * T)`` (13 km at s0 = 1 m, T = 0.8 s): its interaction term is then at least
+100 times smaller than the leader's, so it is evaluated only beyond that gap.
+
+Cost: about 10 ns per driver-step at step 0.1 s on one core of this machine (see
+``benchmarks/bench_engines.py``); the first call in a fresh environment compiles the kernel
+for a few seconds (numba, cached on disk afterwards).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable
+
+import numpy as np
+
+from ecosumo.engines import _idm_kernel as kernel
+from ecosumo.engines.base import (LEADER_DEPART_POS_M, LEADER_LENGTH_M, Drivers, EngineConfig,
+                                  Trajectories, assemble, follower_depart_pos, leader_schedule)
+from ecosumo.errors import EcosumoError
+from ecosumo.network import EDGE_SPEED_M_S, edge_length_for
+from ecosumo.traces.trace import Trace
+
+NAME = "fast"
+#: Values per block array handed to a reducer by default (2**21 doubles = 16 MB each).
+CHUNK_VALUES = 2**21
+#: Tolerance of the emergency-braking test on the acceleration [m/s^2] (as in ``base.assemble``).
+_EMERGENCY_TOL_M_S2 = 1e-6
+
+
+@dataclass(frozen=True)
+class _Setup:
+    """Everything the kernel needs, in SUMO's lane coordinates."""
+
+    schedule: np.ndarray
+    leader_speed: np.ndarray
+    leader_pos_lane: np.ndarray
+    leader_back_lane: np.ndarray
+    depart_pos_lane: np.ndarray
+    args: tuple
+    dt: float
+    iters: int
+
+
+def _setup(trace: Trace, drivers: Drivers, config: EngineConfig) -> _Setup:
+    if len(drivers) == 0:
+        raise EcosumoError("no drivers to simulate")
+    schedule = leader_schedule(trace, config)
+    # SUMO's TS is DELTA_T (integer milliseconds) / 1000.
+    dt = round(config.step_s * 1000.0) / 1000.0
+    iters = max(1, int(dt / config.stepping_s + 0.5))
+    lead_v, lead_x = kernel.leader_lane_motion(schedule, LEADER_DEPART_POS_M, dt)
+    a, b, tau, s0 = drivers.a_m_s2, drivers.b_m_s2, drivers.T_s, drivers.s0_m
+    emergency = np.maximum(config.emergency_decel_m_s2, b)
+    comfort = np.maximum(b, np.minimum(emergency, 1.5))
+    lane_max = min(config.v0_m_s, EDGE_SPEED_M_S)  # MSLane::getVehicleMaxSpeed, speedFactor 1
+    with np.errstate(divide="ignore"):
+        free_gap_guard = 1e5 * s0 / (lane_max * tau)
+    lane_end = edge_length_for(trace, LEADER_DEPART_POS_M)
+    two_sqrt_ab = 2.0 * np.sqrt(a * b)
+    args = (a, b, tau, s0, two_sqrt_ab, comfort, emergency, free_gap_guard,
+            float(config.v0_m_s), float(lane_max), float(lane_end), float(config.delta), dt, iters)
+    depart = np.array([follower_depart_pos(float(s)) for s in s0])
+    return _Setup(schedule, lead_v, lead_x, lead_x - LEADER_LENGTH_M, depart, args, dt, iters)
+
+
+def simulate(trace: Trace, drivers: Drivers, config: EngineConfig = EngineConfig()) -> Trajectories:
+    """Simulate every driver behind the trace; the same result as ``sumo.simulate``.
+
+    Parameters
+    ----------
+    trace : Trace
+        Leader trace on the simulation grid (``config.step_s``), at rest at both ends.
+    drivers : Drivers
+        IDM parameters (a [m/s^2], b [m/s^2], T [s], s0 [m]).
+    config : EngineConfig
+
+    Returns
+    -------
+    Trajectories
+        Rows 0..K: row 0 at insertion (all at rest), row k after k steps; arrays [N, K+1].
+        ``collisions`` counts collision onsets (bumper gap below -1e-3 m, SUMO's rule).
+        Memory: four [N, K+1] float arrays; use :func:`simulate_reduce` for large studies.
+    """
+    s = _setup(trace, drivers, config)
+    n, k_rows = len(drivers), s.schedule.size
+    speed = np.empty((n, k_rows))
+    pos = np.empty((n, k_rows))
+    speed[:, 0] = 0.0
+    pos[:, 0] = s.depart_pos_lane - LEADER_DEPART_POS_M
+    state_v = np.zeros(n)
+    state_x = s.depart_pos_lane.copy()
+    colliding = np.zeros(n, dtype=np.bool_)
+    collisions = np.zeros(n, dtype=np.int64)
+    kernel.advance(*s.args, s.leader_speed, s.leader_back_lane, 1, k_rows, state_v, state_x,
+                   colliding, collisions, speed, pos, LEADER_DEPART_POS_M, 1)
+    traj = assemble(s.schedule, s.leader_pos_lane - LEADER_DEPART_POS_M, speed, pos, collisions,
+                    drivers, config, engine=NAME)
+    traj.meta["substeps"] = s.iters
+    return traj
+
+
+@dataclass(frozen=True)
+class Chunk:
+    """Consecutive rows ``start .. stop-1`` of a simulation, handed to a reducer.
+
+    ``time_s``, ``leader_speed_m_s``, ``leader_position_m`` [t]; ``speed_m_s``, ``accel_m_s2``,
+    ``position_m``, ``gap_m`` [N, t] -- the same values as the rows of :func:`simulate`'s
+    :class:`Trajectories` (``accel_m_s2`` of row 0 is 0, later rows use the previous row even
+    across chunks). The arrays are views of buffers that are overwritten by the next chunk:
+    copy whatever must outlive the call.
+    """
+
+    start: int
+    stop: int
+    step_s: float
+    time_s: np.ndarray
+    leader_speed_m_s: np.ndarray
+    leader_position_m: np.ndarray
+    speed_m_s: np.ndarray
+    accel_m_s2: np.ndarray
+    position_m: np.ndarray
+    gap_m: np.ndarray
+    drivers: Drivers
+
+    @property
+    def n_rows(self) -> int:
+        return self.stop - self.start
+
+
+@dataclass
+class StreamSummary:
+    """Per-driver results of :func:`simulate_reduce` [N] (as in :class:`Trajectories`)."""
+
+    n_steps: int
+    step_s: float
+    collisions: np.ndarray
+    emergency_brakings: np.ndarray
+    min_gap_m: np.ndarray
+    final_speed_m_s: np.ndarray
+    final_position_m: np.ndarray
+    drivers: Drivers
+    engine: str = NAME
+    meta: dict = field(default_factory=dict)
+
+
+def simulate_reduce(trace: Trace, drivers: Drivers, config: EngineConfig = EngineConfig(),
+                    reducer: Callable[[Chunk], None] | None = None, *,
+                    chunk_steps: int | None = None) -> StreamSummary:
+    """Simulate like :func:`simulate` without keeping [N, K] arrays: stream time chunks.
+
+    ``reducer(chunk)`` is called once per chunk, in time order, with a :class:`Chunk` of
+    ``chunk_steps`` rows (the last may be shorter); the first chunk starts with row 0. Integrate
+    fuel and similar per-driver sums there, e.g.::
+
+        total = np.zeros(len(drivers))
+        def fuel(chunk):
+            total += fuel_rate(chunk.speed_m_s, chunk.accel_m_s2).sum(axis=1) * chunk.step_s
+        summary = simulate_reduce(trace, drivers, config, fuel)
+
+    Parameters
+    ----------
+    trace, drivers, config : as for :func:`simulate`.
+    reducer : callable, optional
+        Called with each :class:`Chunk`; its return value is ignored.
+    chunk_steps : int, optional
+        Rows per chunk (default: ``CHUNK_VALUES // N``, at least 1: about 16 MB per block).
+
+    Returns
+    -------
+    StreamSummary
+        Collision onsets, emergency brakings and minimum gap per driver (equal to those of
+        :func:`simulate`), and the final speed [m/s] and position [m].
+    """
+    s = _setup(trace, drivers, config)
+    n, k_rows, dt = len(drivers), s.schedule.size, config.step_s
+    if chunk_steps is None:
+        chunk_steps = max(1, CHUNK_VALUES // n)
+    if chunk_steps < 1:
+        raise EcosumoError(f"chunk_steps must be at least 1, got {chunk_steps}")
+    chunk_steps = min(chunk_steps, k_rows)
+    emergency = np.maximum(config.emergency_decel_m_s2, drivers.b_m_s2)[:, None]
+    leader_pos = s.leader_pos_lane - LEADER_DEPART_POS_M
+    buf_v = np.empty((n, chunk_steps))
+    buf_x = np.empty((n, chunk_steps))
+    buf_a = np.empty((n, chunk_steps))
+    buf_g = np.empty((n, chunk_steps))
+    state_v = np.zeros(n)
+    state_x = s.depart_pos_lane.copy()
+    colliding = np.zeros(n, dtype=np.bool_)
+    collisions = np.zeros(n, dtype=np.int64)
+    brakings = np.zeros(n, dtype=np.int64)
+    min_gap = np.full(n, np.inf)
+    prev_v = np.zeros(n)
+    prev_limit = np.zeros(n, dtype=np.bool_)
+    for start in range(0, k_rows, chunk_steps):
+        stop = min(start + chunk_steps, k_rows)
+        t = stop - start
+        v, x, acc, gap = buf_v[:, :t], buf_x[:, :t], buf_a[:, :t], buf_g[:, :t]
+        first = 0
+        if start == 0:
+            v[:, 0] = 0.0
+            x[:, 0] = s.depart_pos_lane - LEADER_DEPART_POS_M
+            first = 1
+        kernel.advance(*s.args, s.leader_speed, s.leader_back_lane, start + first, stop,
+                       state_v, state_x, colliding, collisions, buf_v, buf_x,
+                       LEADER_DEPART_POS_M, first)
+        # Derived rows exactly as base.assemble computes them.
+        np.subtract(v[:, 1:], v[:, :-1], out=acc[:, 1:])
+        acc[:, 1:] /= dt
+        if start == 0:
+            acc[:, 0] = 0.0
+        else:
+            np.subtract(v[:, 0], prev_v, out=acc[:, 0])
+            acc[:, 0] /= dt
+        np.subtract((leader_pos[start:stop] - LEADER_LENGTH_M)[None, :], x, out=gap)
+        at_limit = acc <= -(emergency - _EMERGENCY_TOL_M_S2)
+        brakings += (at_limit[:, 0] & ~prev_limit if start else at_limit[:, 0])
+        brakings += (at_limit[:, 1:] & ~at_limit[:, :-1]).sum(axis=1)
+        np.minimum(min_gap, gap.min(axis=1), out=min_gap)
+        prev_v[:] = v[:, -1]
+        prev_limit[:] = at_limit[:, -1]
+        if reducer is not None:
+            reducer(Chunk(start=start, stop=stop, step_s=dt, time_s=np.arange(start, stop) * dt,
+                          leader_speed_m_s=s.schedule[start:stop],
+                          leader_position_m=leader_pos[start:stop], speed_m_s=v,
+                          accel_m_s2=acc, position_m=x, gap_m=gap, drivers=drivers))
+    return StreamSummary(n_steps=k_rows, step_s=dt, collisions=collisions,
+                         emergency_brakings=brakings, min_gap_m=min_gap,
+                         final_speed_m_s=state_v.copy(),
+                         final_position_m=state_x - LEADER_DEPART_POS_M, drivers=drivers,
+                         meta={"substeps": s.iters, "chunk_steps": chunk_steps})

@@ -1,0 +1,141 @@
+"""End to end with SUMO: run, outputs, reproducibility across workers, resume after a kill."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from ecosumo.scenario import load_scenario
+from ecosumo.study import run_study
+
+ROOT = Path(__file__).resolve().parent.parent
+
+SMALL = """
+[study]
+name = "small"
+seed = 11
+drivers = {drivers}
+step_s = {step}
+batch_size = {batch}
+engine = "{engine}"
+vehicles = ["accord_table2", "f150_table2"]
+
+[[traffic]]
+name = "udds"
+kind = "local"
+trace = "{root}/data/cycles/udds.csv"
+
+[[traffic]]
+name = "thu_pm"
+kind = "local"
+trace = "{root}/data/commutes/cmap_4107032_1"
+date = "2007-05-24"
+period = "afternoon"
+
+[emissions]
+compare = {compare}
+
+[analysis]
+dcor_resamples = 49
+test_drivers = {test}
+"""
+
+
+def small_scenario(tmp_path: Path, *, drivers=12, step=1.0, batch=4, engine="sumo",
+                   compare="false", test=0, name="small.toml") -> Path:
+    path = tmp_path / name
+    path.write_text(SMALL.format(drivers=drivers, step=step, batch=batch, engine=engine,
+                                 compare=compare, test=test, root=ROOT))
+    return path
+
+
+def test_end_to_end_outputs(tmp_path):
+    """A small study with SUMO: every promised file and column, and honest numbers."""
+    scenario = load_scenario(small_scenario(tmp_path, drivers=16, step=0.1, batch=8,
+                                            compare="true", test=8))
+    out = run_study(scenario, tmp_path / "out", workers=2, progress=False, report=False,
+                    save_trajectories=True)
+    df = pd.read_parquet(out / "drivers.parquet")
+    for col in ("scenario", "traffic", "vehicle", "driver", "a_m_s2", "b_m_s2", "T_s", "s0_m",
+                "fuel_l", "distance_m", "travel_time_s", "collisions", "min_gap_m", "kept"):
+        assert col in df.columns
+    assert len(df) == 16 * 2 * 2  # drivers x traffic x vehicles
+    assert any(c.startswith("fuel_l_hbefa4") for c in df.columns)
+    car = df[df["vehicle"] == "accord_table2"]
+    assert car.filter(like="fuel_l_phemlight5").notna().all().all()
+    # every driver of Table 1 follows both traces without collision
+    assert (df["collisions"] == 0).all() and (df["min_gap_m"] > 0).all()
+    # fuel per 100 km of the paper's car on these traces: plausible (5-15 L/100 km)
+    l100 = car["fuel_l"] / car["distance_m"] * 1e5
+    assert l100.between(5, 15).all()
+    # the truck burns more than the car for every driver and trace
+    pivot = df.pivot_table(index=["traffic", "driver"], columns="vehicle", values="fuel_l")
+    assert (pivot["f150_table2"] > pivot["accord_table2"]).all()
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["status"] == "complete" and manifest["seed"] == 11
+    assert manifest["versions"]["eclipse-sumo"].startswith("1.28")
+    assert manifest["scenario"]["drivers"] == 16
+    for table in ("dcor", "quintic", "gpr", "test", "emissions", "requirement"):
+        assert (out / "tables" / f"{table}.csv").exists()
+    traj = np.load(out / "trajectories" / "udds.npz")
+    assert traj["speed_m_s"].shape == (16, traj["time_s"].size)
+    for key in ("leader_speed_m_s", "leader_position_m", "position_m", "gap_m", "a_m_s2",
+                "b_m_s2", "T_s", "s0_m"):
+        assert key in traj.files
+    # trip distance = leader's + initial gap s0 - final gap (positions are exact Euler sums)
+    udds = df[(df["traffic"] == "udds") & (df["vehicle"] == "accord_table2")].sort_values("driver")
+    lead = traj["leader_position_m"][-1] - traj["leader_position_m"][0]
+    expected = lead + traj["s0_m"] - traj["gap_m"][:, -1]
+    assert np.allclose(udds["distance_m"].to_numpy(), expected, atol=1e-6)
+
+
+def test_same_results_for_one_and_two_workers_and_any_batching(tmp_path):
+    a = run_study(load_scenario(small_scenario(tmp_path, batch=4, name="a.toml")),
+                  tmp_path / "a", workers=1, progress=False, report=False)
+    b = run_study(load_scenario(small_scenario(tmp_path, batch=5, name="b.toml")),
+                  tmp_path / "b", workers=2, progress=False, report=False)
+    da, db = (pd.read_parquet(p / "drivers.parquet") for p in (a, b))
+    pd.testing.assert_frame_equal(da, db, check_exact=True)
+
+
+def test_resume_after_kill_gives_the_uninterrupted_result(tmp_path):
+    path = small_scenario(tmp_path, drivers=16, batch=2)
+    reference = run_study(load_scenario(path), tmp_path / "ref", workers=1, progress=False,
+                          report=False)
+    out = tmp_path / "killed"
+    cmd = [sys.executable, "-m", "ecosumo.cli", "run", str(path), "--out", str(out),
+           "--workers", "1", "--no-report", "--quiet"]
+    proc = subprocess.Popen(cmd, start_new_session=True)
+    batches = out / "batches" / "train"
+    deadline = time.time() + 120
+    while time.time() < deadline and len(list(batches.rglob("*.parquet"))) < 3:
+        time.sleep(0.05)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    done = len(list(batches.rglob("*.parquet")))
+    assert 3 <= done < 16, "the run should have been killed part-way"
+    # a plain re-run refuses to overwrite; --resume continues
+    again = subprocess.run(cmd, capture_output=True, text=True)
+    assert again.returncode != 0 and "--resume" in again.stderr and "Traceback" not in again.stderr
+    subprocess.run(cmd + ["--resume"], check=True, capture_output=True)
+    pd.testing.assert_frame_equal(pd.read_parquet(reference / "drivers.parquet"),
+                                  pd.read_parquet(out / "drivers.parquet"), check_exact=True)
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["status"] == "complete" and manifest["resumed_at"]
+
+
+def test_resume_refuses_a_different_study(tmp_path):
+    from ecosumo.errors import EcosumoError
+
+    out = run_study(load_scenario(small_scenario(tmp_path, drivers=4, batch=4)),
+                    tmp_path / "r", workers=1, progress=False, report=False)
+    other = load_scenario(small_scenario(tmp_path, drivers=6, batch=4, name="o.toml"))
+    with pytest.raises(EcosumoError, match="drivers"):
+        run_study(other, out, resume=True, progress=False, report=False)
