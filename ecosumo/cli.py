@@ -118,6 +118,15 @@ def _cmd_scenario_check(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_scenario_nets(args: argparse.Namespace) -> int:
+    from ecosumo.scenario import load_scenario
+    from ecosumo.study import build_networks
+
+    for path in build_networks(load_scenario(args.scenario)):
+        print(path)
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="ecosumo", description="Driving style and fuel economy over real commute traffic, "
@@ -172,6 +181,9 @@ def build_parser() -> argparse.ArgumentParser:
     chk = scen.add_parser("check", help="validate a scenario and print it resolved")
     chk.add_argument("scenario")
     chk.set_defaults(func=_cmd_scenario_check)
+    nets = scen.add_parser("nets", help="build (or find) every SUMO network the scenario needs")
+    nets.add_argument("scenario")
+    nets.set_defaults(func=_cmd_scenario_nets)
     return parser
 
 

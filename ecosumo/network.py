@@ -9,9 +9,9 @@ trace and layout give the same file, and a cached file is reused.
 
 from __future__ import annotations
 
+import gzip
 import hashlib
 import os
-import shutil
 import subprocess
 import tempfile
 from dataclasses import dataclass
@@ -31,7 +31,12 @@ EDGE_MARGIN_M = 1000.0
 #: Bump this when the network layout changes, so cached files from older layouts are not reused.
 LAYOUT_VERSION = 1
 
+#: The repository's network cache; ECOSUMO_NET_DIR moves it (the tests use a temporary one).
 DEFAULT_NET_DIR = Path(__file__).resolve().parent.parent / "sumo_nets"
+
+
+def default_net_dir() -> Path:
+    return Path(os.environ.get("ECOSUMO_NET_DIR") or DEFAULT_NET_DIR)
 
 
 @dataclass(frozen=True)
@@ -105,11 +110,11 @@ def build_corridor_network(trace: Trace, n_edges: int, *, start_offset_m: float 
     """
     if n_edges < 1:
         raise EcosumoError(f"a corridor network needs at least one edge, got n_edges={n_edges}")
-    net_dir = Path(net_dir) if net_dir is not None else DEFAULT_NET_DIR
+    net_dir = Path(net_dir) if net_dir is not None else default_net_dir()
     length_m = edge_length_for(trace, start_offset_m)
     shifted = _shift_profile(trace, start_offset_m)
     key = _layout_key(shifted, n_edges, length_m)
-    path = net_dir / f"corridor_{n_edges}x{int(length_m)}m_{key}.net.xml"
+    path = net_dir / f"corridor_{n_edges}x{int(length_m)}m_{key}.net.xml.gz"
     if path.exists():
         return CorridorNetwork(path, n_edges, length_m)
     net_dir.mkdir(parents=True, exist_ok=True)
@@ -133,7 +138,7 @@ def build_corridor_network(trace: Trace, n_edges: int, *, start_offset_m: float 
                 f'speed="{EDGE_SPEED_M_S:.2f}" shape="{shape}"/>')
         nodes.write_text("<nodes>\n" + "\n".join(node_lines) + "\n</nodes>\n")
         edges.write_text("<edges>\n" + "\n".join(edge_lines) + "\n</edges>\n")
-        out = Path(tmp) / path.name
+        out = Path(tmp) / "corridor.net.xml"
         cmd = [sumo_binary("netconvert"), "--node-files", str(nodes), "--edge-files", str(edges),
                "--output-file", str(out), "--no-internal-links", "true", "--no-turnarounds", "true",
                "--offset.disable-normalization", "true", "--geometry.min-dist", "0.01",
@@ -142,10 +147,12 @@ def build_corridor_network(trace: Trace, n_edges: int, *, start_offset_m: float 
         proc = subprocess.run(cmd, capture_output=True, text=True)
         if proc.returncode != 0:
             raise EcosumoError(f"netconvert failed building {path.name}: {proc.stderr.strip()[-2000:]}")
-        _strip_volatile_header(out)
-        # Copy next to the target, then rename: a concurrent reader never sees half a file.
+        # Gzip without a timestamp (SUMO reads .net.xml.gz), next to the target, then rename:
+        # rebuilds are byte-identical and a concurrent reader never sees half a file.
         partial = path.with_name(f".{path.name}.{os.getpid()}.part")
-        shutil.copyfile(out, partial)
+        with open(partial, "wb") as raw, gzip.GzipFile(filename="", mode="wb", fileobj=raw,
+                                                        mtime=0, compresslevel=9) as gz:
+            gz.write(_strip_volatile_header(out.read_text()).encode())
         os.replace(partial, path)
     return CorridorNetwork(path, n_edges, length_m)
 
@@ -158,11 +165,10 @@ def _shift_profile(trace: Trace, offset_m: float) -> Trace:
     return trace.replace(profile_distance_m=d, profile_elevation_m=z)
 
 
-def _strip_volatile_header(path: Path) -> None:
+def _strip_volatile_header(text: str) -> str:
     """Drop netconvert's comment header (date, absolute temp paths) so rebuilds are byte-identical."""
-    text = path.read_text()
     start = text.find("<!--")
     end = text.find("-->", start)
     if start != -1 and end != -1 and start < text.find("<net"):
         text = text[:start] + text[end + 3:].lstrip("\n")
-    path.write_text(text)
+    return text

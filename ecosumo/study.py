@@ -129,15 +129,34 @@ def _worker_count(scenario: Scenario, workers: int | None) -> int:
     return n if n and n > 0 else (os.cpu_count() or 1)
 
 
-def _prebuild(scenario: Scenario, tasks: list[BatchTask]) -> None:
-    """Load every trace and build every network once, before workers start (no build races)."""
+def required_networks(scenario: Scenario, tasks: list[BatchTask] | None = None) -> list[tuple]:
+    """(traffic dict, edges) of every corridor network the study's batches use.
+
+    The SUMO engine runs a batch on a network of ``network_edges`` edges; the emission replay
+    uses one edge per driver and SUMO class. Both start the trace at LEADER_DEPART_POS_M.
+    """
+    tasks = tasks if tasks is not None else plan_batches(scenario, Path("."))
+    need = {}
+    for task in tasks:
+        name = task.traffic["name"]
+        if task.engine == "sumo":
+            need[(name, task.network_edges)] = task.traffic
+        if task.emission_classes and task.group == "train":
+            n_cls = len({c for cs in task.emission_classes.values() for c in cs})
+            need[(name, task.n_drivers * n_cls)] = task.traffic
+    return [(traffic, edges) for (_, edges), traffic in need.items()]
+
+
+def build_networks(scenario: Scenario, tasks: list[BatchTask] | None = None) -> list[Path]:
+    """Build (or find in the cache) every network of the study before workers start."""
     from ecosumo.engines.base import LEADER_DEPART_POS_M
     from ecosumo.network import build_corridor_network
 
-    for task in tasks:
-        trace = traffic_trace(task.traffic, task.config.step_s)
-        if scenario.engine == "sumo":
-            build_corridor_network(trace, task.network_edges, start_offset_m=LEADER_DEPART_POS_M)
+    paths = []
+    for traffic, edges in required_networks(scenario, tasks):
+        trace = traffic_trace(traffic, scenario.step_s)
+        paths.append(build_corridor_network(trace, edges, start_offset_m=LEADER_DEPART_POS_M).path)
+    return paths
 
 
 def run_study(scenario: Scenario, out_dir: str | os.PathLike, *, workers: int | None = None,
@@ -149,8 +168,7 @@ def run_study(scenario: Scenario, out_dir: str | os.PathLike, *, workers: int | 
     manifest = _prepare(scenario, out_dir, resume, save_trajectories)
     tasks = plan_batches(scenario, out_dir, save_trajectories=save_trajectories)
     todo = [t for t in tasks if not t.path.exists()]
-    unique = {(t.traffic["name"], t.group): t for t in todo}.values()
-    _prebuild(scenario, list(unique))
+    build_networks(scenario, todo)
     n_workers = min(_worker_count(scenario, workers), max(1, len(todo)))
     manifest["workers"] = n_workers
     bar = _progress(len(tasks), len(tasks) - len(todo), progress, scenario.name)

@@ -1,0 +1,58 @@
+"""Corridor networks: committed nets are exactly what the builder makes; elevation is carried."""
+
+import gzip
+import re
+from pathlib import Path
+
+import numpy as np
+
+from ecosumo.engines.base import LEADER_DEPART_POS_M
+from ecosumo.network import DEFAULT_NET_DIR, build_corridor_network
+from ecosumo.scenario import load_scenario
+from ecosumo.study import build_networks, required_networks
+from ecosumo.batch import traffic_trace
+from ecosumo.traces.clean import prepare_leader
+from ecosumo.traces.gpx import read_gpx
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def test_shipped_scenario_nets_are_committed_and_rebuild_identically(tmp_path):
+    for name in ("quick", "paper", "epa", "week"):
+        scenario = load_scenario(ROOT / "scenarios" / f"{name}.toml")
+        for traffic, edges in required_networks(scenario):
+            trace = traffic_trace(traffic, scenario.step_s)
+            rebuilt = build_corridor_network(trace, edges, start_offset_m=LEADER_DEPART_POS_M,
+                                             net_dir=tmp_path)
+            committed = DEFAULT_NET_DIR / rebuilt.path.name
+            assert committed.exists(), f"{committed.name} ({name}.toml) is not committed"
+            assert committed.read_bytes() == rebuilt.path.read_bytes()
+
+
+def test_cached_network_is_reused(tmp_path):
+    scenario = load_scenario(ROOT / "scenarios" / "quick.toml")
+    first = build_networks(scenario)
+    mtimes = [p.stat().st_mtime_ns for p in first]
+    assert build_networks(scenario) == first
+    assert [p.stat().st_mtime_ns for p in first] == mtimes
+
+
+def test_network_carries_the_trace_elevation(tmp_path):
+    trace = prepare_leader(read_gpx(ROOT / "data" / "gps" / "bremen_2020-03-25.gpx"), step_s=1.0)
+    net = build_corridor_network(trace, 3, start_offset_m=LEADER_DEPART_POS_M, net_dir=tmp_path)
+    text = gzip.decompress(net.path.read_bytes()).decode()
+    lanes = re.findall(r'<lane id="e(\d+)_0"[^>]*length="([\d.]+)"[^>]*shape="([^"]+)"', text)
+    assert len(lanes) == 3
+    for _, length, shape in lanes:
+        pts = np.array([[float(v) for v in p.split(",")] for p in shape.split()])
+        # SUMO's lane length is the 3-D length: the along-road distance of the profile (1 cm:
+        # netconvert writes 2 decimals)
+        seg = np.sqrt((np.diff(pts, axis=0) ** 2).sum(axis=1)).sum()
+        assert abs(seg - float(length)) < 0.05
+        assert abs(float(length) - net.edge_length_m) < 0.05
+        # elevation along the lane is the trace's profile, shifted by the leader's start
+        d = np.concatenate([[0.0], np.cumsum(np.sqrt((np.diff(pts, axis=0) ** 2).sum(axis=1)))])
+        inside = (d > LEADER_DEPART_POS_M) & (d < trace.total_distance_m)
+        z_expected = trace.elevation_at(d[inside] - LEADER_DEPART_POS_M)
+        assert np.abs(pts[inside, 2] - z_expected).max() < 0.01  # 3 decimals in the shape
+        assert pts[:, 2].max() - pts[:, 2].min() > 5  # Bremen: 39-68 m of GPS altitude
