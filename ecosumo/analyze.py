@@ -115,24 +115,30 @@ def analyze_results(out_dir: str | Path, scenario, *, progress: bool = False) ->
                                   "set_aside": int((~test_df[(test_df["traffic"] == traffic) & (test_df["vehicle"] == vehicle)]["kept"]).sum())})
                 test_preds.append(pd.DataFrame({**key, "driver": tsub["driver"].to_numpy(),
                                                 "observed_l": true, "predicted_l": pred}))
-        # SUMO's emission models on the same trajectories
-        paper_rank = _ranking(rows)
+        # SUMO's emission models on the same trajectories (and the same drivers)
         for col in emission_columns(sub):
             other = sub[col].to_numpy()
-            if not np.isfinite(other).all():
+            has = np.isfinite(other)  # the drivers compared (scenario [emissions] drivers)
+            if has.sum() < 10:
                 continue
-            stats = dcor_convergence(params, other, [n])  # the statistic only, no p-value
+            ref, other = fuel[has], other[has]
+            sub_params = {p: v[has] for p, v in params.items()}
+            stats = dcor_convergence(sub_params, other, [int(has.sum())])  # statistic only
+            ref_stats = dcor_convergence(sub_params, ref, [int(has.sum())])
             rank_rows = [{"parameter": p, "dcor": float(stats[p][0])} for p in PARAMETERS]
             ranking = _ranking(rank_rows)
-            emis_rows.append({**key, "model": col.removeprefix("fuel_l_"),
-                              "mean_fuel_l": float(other.mean()), "paper_mean_fuel_l": float(fuel.mean()),
-                              "ratio_to_paper_model": float(other.mean() / fuel.mean()),
-                              "spearman_rho": float(spearmanr(fuel, other).statistic),
+            paper_rank = _ranking([{"parameter": p, "dcor": float(ref_stats[p][0])}
+                                   for p in PARAMETERS])
+            emis_rows.append({**key, "model": col.removeprefix("fuel_l_"), "n": int(has.sum()),
+                              "mean_fuel_l": float(other.mean()), "paper_mean_fuel_l": float(ref.mean()),
+                              "ratio_to_paper_model": float(other.mean() / ref.mean()),
+                              "spearman_rho": float(spearmanr(ref, other).statistic),
                               "dcor_ranking": " > ".join(ranking),
                               "paper_model_ranking": " > ".join(paper_rank),
                               "same_ranking": ranking == paper_rank,
                               "same_dominant": ranking[0] == paper_rank[0],
-                              **{f"dcor_{r['parameter']}": r["dcor"] for r in rank_rows}})
+                              **{f"dcor_{r['parameter']}": r["dcor"] for r in rank_rows},
+                              **{f"paper_dcor_{p}": float(ref_stats[p][0]) for p in PARAMETERS}})
         bar.update(1)
     bar.close()
     out = {"summary": summary_rows, "dcor": dcor_rows, "dcor_convergence": conv_rows,

@@ -38,6 +38,7 @@ class BatchTask:
     emission_classes: dict  # vehicle -> classes (empty: no comparison)
     network_edges: int
     save_trajectories: bool = False
+    emission_drivers: int = 0  # SUMO's models on drivers with id < this (0: all)
 
     @property
     def path(self) -> Path:
@@ -105,12 +106,19 @@ def driver_rows(task: BatchTask, trace: Trace, traj: Trajectories) -> pd.DataFra
         "max_speed_m_s": traj.speed_m_s.max(axis=1),
     }
     emissions = {}
-    if task.emission_classes and task.group == "train":
+    compared = emission_subset(task, drv.driver_id)
+    if compared.any():
         from ecosumo.emissions import model_label, sumo_fuel_l
 
         classes = sorted({c for cs in task.emission_classes.values() for c in cs})
-        fuel_by_class = sumo_fuel_l(traj, trace, classes, step_s=dt, until_step=last)
-        emissions = {c: fuel_by_class[c] for c in classes}
+        speed, pos = traj.speed_m_s, traj.position_m
+        if not compared.all():
+            speed, pos = speed[compared], pos[compared]
+        fuel_by_class = sumo_fuel_l((speed, pos), trace, classes, step_s=dt,
+                                    until_step=last[compared])
+        for c in classes:
+            emissions[c] = np.full(traj.n_drivers, np.nan)
+            emissions[c][compared] = fuel_by_class[c]
     frames = []
     for name in task.vehicles:
         vehicle = get_vehicle(name)
@@ -122,6 +130,15 @@ def driver_rows(task: BatchTask, trace: Trace, traj: Trajectories) -> pd.DataFra
             df[f"fuel_l_{model_label(cls)}"] = emissions[cls]
         frames.append(df)
     return pd.concat(frames, ignore_index=True)
+
+
+def emission_subset(task: BatchTask, driver_id: np.ndarray) -> np.ndarray:
+    """Which drivers of the batch get SUMO's emission models (the others get NaN)."""
+    if not task.emission_classes or task.group != "train":
+        return np.zeros(driver_id.size, dtype=bool)
+    if task.emission_drivers <= 0:
+        return np.ones(driver_id.size, dtype=bool)
+    return driver_id < task.emission_drivers
 
 
 def _rows(x):

@@ -17,6 +17,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
     scenario = load_scenario(args.scenario).with_overrides(drivers=args.drivers, engine=args.engine)
     if args.drivers is not None and args.drivers < 2:
         raise EcosumoError(f"--drivers must be at least 2, got {args.drivers}")
+    if args.no_emissions:
+        scenario = scenario.with_overrides(compare_emissions=False)
     if args.test_drivers is not None:
         import dataclasses
         scenario = scenario.with_overrides(
@@ -144,6 +146,8 @@ def build_parser() -> argparse.ArgumentParser:
                      help="also write trajectories/<traffic>.npz with every driver's motion")
     run.add_argument("--resume", action="store_true", help="continue an interrupted run in --out")
     run.add_argument("--no-report", action="store_true", help="skip the HTML report")
+    run.add_argument("--no-emissions", action="store_true",
+                     help="skip the comparison with SUMO's emission models")
     run.add_argument("--quiet", action="store_true", help="no progress bars")
     run.set_defaults(func=_cmd_run)
 

@@ -67,6 +67,7 @@ class Scenario:
     max_travel_time_excess_pct: float = 10.0
     emission_classes: dict = field(default_factory=dict)  # vehicle -> tuple of SUMO classes
     compare_emissions: bool = True
+    emission_drivers: int = 0  # compare on the first N drivers (0: all)
     analysis: AnalysisSpec = AnalysisSpec()
 
     def with_overrides(self, **changes: Any) -> "Scenario":
@@ -189,10 +190,16 @@ def load_scenario(path: str | os.PathLike) -> Scenario:
 
     emissions = raw.get("emissions", {})
     compare = True
+    emission_drivers = 0
     classes: dict[str, tuple[str, ...]] = {}
     for key, value in emissions.items():
         if key == "compare":
             compare = _check_type(where, "emissions.compare", value, bool)
+        elif key == "drivers":
+            emission_drivers = _check_type(where, "emissions.drivers", value, int)
+            if emission_drivers < 0:
+                raise InputError(where, f"emissions.drivers must be >= 0, got {value}",
+                                 "0 compares every driver")
         elif key == "classes":
             if not isinstance(value, dict):
                 raise InputError(where, "emissions.classes must be a table vehicle = [classes]")
@@ -204,9 +211,11 @@ def load_scenario(path: str | os.PathLike) -> Scenario:
                 _check_classes(where, f"emissions.classes.{veh}", cls)
                 classes[veh] = cls
         else:
-            raise InputError(where, f"unknown key emissions.{key}", "valid keys: compare, classes")
+            raise InputError(where, f"unknown key emissions.{key}",
+                             "valid keys: compare, drivers, classes")
     return Scenario(path=path.resolve(), traffic=tuple(traffic), vehicles=vehicles, ranges=ranges,
                     emission_classes=classes, compare_emissions=compare, analysis=analysis,
+                    emission_drivers=emission_drivers,
                     **study, **req)
 
 

@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ecosumo.batch import BatchTask, batch_path, run_batch, traffic_trace
+from ecosumo.batch import BatchTask, emission_subset, run_batch, traffic_trace
 from ecosumo.engines.base import EngineConfig
 from ecosumo.errors import EcosumoError
 from ecosumo.scenario import Scenario
@@ -67,7 +67,8 @@ def plan_batches(scenario: Scenario, out_dir: Path, *, save_trajectories: bool =
                     ranges={k: tuple(v) for k, v in scenario.ranges.items()},
                     engine=scenario.engine, config=config, vehicles=scenario.vehicles,
                     emission_classes=classes, network_edges=min(size, n_total),
-                    save_trajectories=save_trajectories))
+                    save_trajectories=save_trajectories,
+                    emission_drivers=scenario.emission_drivers))
     return tasks
 
 
@@ -141,9 +142,11 @@ def required_networks(scenario: Scenario, tasks: list[BatchTask] | None = None) 
         name = task.traffic["name"]
         if task.engine == "sumo":
             need[(name, task.network_edges)] = task.traffic
-        if task.emission_classes and task.group == "train":
+        n_compared = int(emission_subset(task, np.arange(task.first_driver, task.first_driver
+                                                         + task.n_drivers)).sum())
+        if n_compared:
             n_cls = len({c for cs in task.emission_classes.values() for c in cs})
-            need[(name, task.n_drivers * n_cls)] = task.traffic
+            need[(name, n_compared * n_cls)] = task.traffic
     return [(traffic, edges) for (_, edges), traffic in need.items()]
 
 
