@@ -83,13 +83,13 @@ def test_bias_corrected_estimator_can_be_negative_but_v_statistic_cannot():
 def test_permutation_pvalue_agrees_with_dcor_matrix_test():
     rng = np.random.default_rng(14)
     x = rng.uniform(size=200)
-    y = 0.12 * x + rng.normal(0.0, 0.1, 200)  # weak dependence: p well inside (0, 1)
+    y = 0.05 * x + rng.normal(0.0, 0.1, 200)  # weak dependence: p well inside (0, 1)
     _, ours = dcor_permutation_pvalue(x, y, num_resamples=999, rng=1)
     theirs = dcor.independence.distance_covariance_test(x, y, num_resamples=999,
                                                         random_state=1).pvalue
     # Different statistic (U- vs V-centred) and permutations: Monte Carlo sd of each p is
     # sqrt(p(1-p)/999) <= 0.016, so 0.07 is > 3 sd of the difference.
-    assert 0.0 < ours < 1.0
+    assert 0.05 < ours < 0.5  # the case is not trivially decided (ours 0.200, dcor's 0.221)
     assert abs(ours - theirs) < 0.07
 
 
@@ -144,7 +144,7 @@ def test_dcor_rejects_mismatched_input():
 
 # --- quintic, Eq. (10) ---------------------------------------------------------------------------
 
-# A quintic with a bottom near 0.2 and a peak inside [0.2, 2] (shape of Fig. 12, local traffic).
+# A quintic with an interior peak (a = 0.91) and its bottom at the end a = 2 of [0.2, 2].
 Z_TRUE = np.array([-0.03, 0.2, -0.45, 0.35, -0.02, 0.6])  # z1..z6, highest power first
 
 

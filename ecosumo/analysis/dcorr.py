@@ -18,10 +18,13 @@ Both variables are 1-D, so the estimator uses dcor's O(n log n) merge-sort algor
 memory (about 0.6 ms at n = 1,000 and 8 ms at n = 10,000 on one core). The p-value is a
 permutation test: the fuel vector is shuffled ``num_resamples`` times and the bias-corrected
 distance covariance is recomputed each time, so the test costs ``num_resamples`` estimator
-evaluations per parameter, O(R n log n) time and O(n) memory (R = 999: about 0.6 s per parameter
-at n = 1,000, about 8 s at n = 10,000). ``dcor.independence.distance_covariance_test`` does the
-same test on n x n matrices (O(R n^2) time, O(n^2) memory: 4.6 s at n = 1,000, gigabytes at
-n = 10,000), so it is not used.
+evaluations per parameter, O(R n log n) time and O(n) memory (R = 999: 0.6-0.8 s per parameter
+at n = 1,000, 8-9 s at n = 10,000). ``dcor.independence.distance_covariance_test`` does the
+same test on n x n matrices (O(R n^2) time, O(n^2) memory: 4.6 s at n = 1,000, two 800 MB
+matrices at n = 10,000), so it is not used.
+
+``import dcor`` JIT-compiles its kernels with numba (about 10 s per process on our machine), so
+dcor is imported on first use, not when ``ecosumo.analysis`` is imported.
 """
 
 from __future__ import annotations

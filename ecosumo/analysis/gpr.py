@@ -108,7 +108,8 @@ class _Matern52Terms:
 
     The squared distances do not depend on theta, so they are computed once per fit; each
     likelihood evaluation then costs one exp over the n x n matrix instead of scikit-learn's
-    generic kernel gradient (~8x faster at n = 1,000). Tested against scikit-learn's kernel.
+    generic kernel gradient (n = 1,000, 3 inputs, one thread: 19 vs 181 ms isotropic, 50 vs 267 ms
+    ARD). Tested against scikit-learn's kernel.
     """
 
     def __init__(self, x_std: np.ndarray, ard: bool) -> None:
@@ -133,7 +134,7 @@ class _Matern52Terms:
         k_signal = signal_var * (1.0 + su + su * su / 3.0) * e  # Eq. (16)
         grads = None
         if eval_gradient:
-            common = signal_var * (5.0 / 3.0) * (1.0 + su) * e  # dK/du * (-u), see docs/statistics.md
+            common = signal_var * (5.0 / 3.0) * (1.0 + su) * e  # -(1/u) dK/du, docs/statistics.md
             if self.ard:
                 grads = [k_signal] + [common * scaled[j] for j in range(scaled.shape[0])]
             else:
