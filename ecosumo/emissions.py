@@ -32,8 +32,8 @@ from __future__ import annotations
 import os
 import re
 import tempfile
+from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Mapping, Sequence
 
 import numpy as np
 
@@ -219,7 +219,8 @@ def _as_arrays(trajectories: Trajectories | tuple[np.ndarray, np.ndarray],
         dt = np.diff(trajectories.time_s)
         if dt.size and not np.allclose(dt, step_s, rtol=0, atol=1e-9):
             raise InputError("step_s", f"{step_s:g} s does not match the trajectories' time grid "
-                             f"({float(np.median(dt)):g} s)", "pass the step they were simulated at")
+                             f"({float(np.median(dt)):g} s)",
+                             "pass the step they were simulated at")
         speed, pos = trajectories.speed_m_s, trajectories.position_m
     else:
         speed, pos = trajectories
@@ -308,8 +309,9 @@ def _replay(speed: np.ndarray, pos: np.ndarray, trace: Trace, classes: tuple[str
     offset = _start_offset(pos[:, 0])
     network = build_corridor_network(trace, n * c, start_offset_m=offset, net_dir=net_dir)
     if float(pos.max()) + offset > network.edge_length_m - 1.0:
+        room = network.edge_length_m - offset
         raise InputError(f"trace {trace.name!r}", f"trajectories reach {pos.max():.1f} m, beyond "
-                         f"the corridor built for the trace ({network.edge_length_m - offset:.1f} m)",
+                         f"the corridor built for the trace ({room:.1f} m)",
                          "pass the trace the trajectories were simulated behind")
     order = np.argsort(-until, kind="stable")  # drivers in order of window end, latest first
     until_sorted = until[order]
