@@ -1,0 +1,96 @@
+"""Wall time of whole studies and peak memory of the 100k-driver streaming study.
+
+Run by hand (not in CI):  .venv/bin/python benchmarks/bench_study.py [--skip-sumo] [--skip-100k]
+
+Each study runs as its own `ecosumo run` process (workers = 2, one per core); the table gives its
+wall time, the phases from its manifest, and the peak resident memory of the process tree
+(main process and workers together, sampled from /proc every 0.25 s).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+ECOSUMO = [sys.executable, "-m", "ecosumo.cli"]
+
+
+def _tree_rss_kb(root: int) -> int:
+    """Resident memory of a process and all its descendants [kB], from /proc."""
+    children: dict[int, list[int]] = {}
+    rss: dict[int, int] = {}
+    for d in Path("/proc").iterdir():
+        if not d.name.isdigit():
+            continue
+        try:
+            status = (d / "status").read_text()
+        except OSError:
+            continue
+        fields = dict(line.split(":", 1) for line in status.splitlines() if ":" in line)
+        pid, ppid = int(d.name), int(fields["PPid"])
+        children.setdefault(ppid, []).append(pid)
+        rss[pid] = int(fields.get("VmRSS", "0 kB").split()[0])
+    total, todo = 0, [root]
+    while todo:
+        pid = todo.pop()
+        total += rss.get(pid, 0)
+        todo += children.get(pid, [])
+    return total
+
+
+def run(scenario: Path, out: Path, *extra: str) -> dict:
+    t0 = time.perf_counter()
+    proc = subprocess.Popen(ECOSUMO + ["run", str(scenario), "--out", str(out), "--quiet",
+                                       "--no-report", "--workers", "2", *extra])
+    peak_kb = 0
+    while proc.poll() is None:
+        peak_kb = max(peak_kb, _tree_rss_kb(proc.pid))
+        time.sleep(0.25)
+    if proc.returncode:
+        raise SystemExit(f"{scenario} failed with exit code {proc.returncode}")
+    wall = time.perf_counter() - t0
+    manifest = json.loads((out / "manifest.json").read_text())
+    return {"wall_s": wall, "peak_mb": peak_kb / 1024, **manifest["timings_s"]}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--skip-sumo", action="store_true")
+    parser.add_argument("--skip-100k", action="store_true")
+    parser.add_argument("--skip-emissions", action="store_true",
+                        help="also time paper.toml without the SUMO emission comparison")
+    args = parser.parse_args()
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="ecosumo-bench-") as tmp:
+        tmp = Path(tmp)
+        cases = []
+        if not args.skip_sumo:
+            cases.append(("paper.toml, engine sumo", ROOT / "scenarios" / "paper.toml", ("--engine", "sumo")))
+        cases.append(("paper.toml, engine fast", ROOT / "scenarios" / "paper.toml", ("--engine", "fast")))
+        cases.append(("paper.toml, engine fast, --no-emissions", ROOT / "scenarios" / "paper.toml",
+                      ("--engine", "fast", "--no-emissions")))
+        if not args.skip_100k:
+            cases.append(("100,000 drivers streaming, engine fast",
+                          ROOT / "benchmarks" / "scenarios" / "stream100k.toml", ()))
+        for i, (label, scenario, extra) in enumerate(cases):
+            out = tmp / f"run{i}"
+            r = run(scenario, out, *extra)
+            rows.append((label, r))
+            shutil.rmtree(out)
+            print(f"done: {label}: {r['wall_s']:.1f} s", file=sys.stderr)
+    print(f"{'study':<44} {'wall s':>8} {'simulate s':>11} {'analyse s':>10} {'peak MB':>8}")
+    for label, r in rows:
+        print(f"{label:<44} {r['wall_s']:8.1f} {r.get('simulation', float('nan')):11.1f} "
+              f"{r.get('analysis', float('nan')):10.1f} {r['peak_mb']:8.0f}")
+    print("peak MB: resident memory of the whole process tree (main + workers), sampled every 0.25 s")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,89 @@
+"""The command line: real files in, the promised output, clear errors without tracebacks."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from ecosumo.cli import main
+
+ROOT = Path(__file__).resolve().parent.parent
+CMAP = ROOT / "data" / "commutes" / "cmap_4107032_1"
+KEYS = {"start", "duration_s", "distance_m", "max_speed_m_s", "mean_speed_m_s", "stops",
+        "repaired_gaps"}
+
+
+def run_cli(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "ecosumo.cli", *args], capture_output=True,
+                          text=True)
+
+
+def test_traces_show_json_lists_every_trip_of_the_week(capsys):
+    assert main(["traces", "show", str(CMAP), "--json"]) == 0
+    trips = json.loads(capsys.readouterr().out)["trips"]
+    assert len(trips) == 46  # every row of trips.csv
+    assert KEYS <= set(trips[0])
+    thursday_pm = [t for t in trips if t["start"].startswith("2007-05-24T15:31")]
+    assert len(thursday_pm) == 1
+    # trips.csv distance_total for that trip: 9.69025540487 miles
+    assert abs(thursday_pm[0]["distance_m"] / 1609.344 - 9.69025540487) < 0.005 * 9.69
+
+
+def test_traces_show_one_trip_with_plot(tmp_path, capsys):
+    png = tmp_path / "trip.png"
+    assert main(["traces", "show", str(CMAP), "--trip", "2", "--plot", str(png)]) == 0
+    out = capsys.readouterr().out
+    assert "2007-05-21T15:32:01" in out and out.count("\n") == 2  # header + one trip
+    assert png.stat().st_size > 10_000
+
+
+@pytest.mark.parametrize("path", ["cycles/udds.csv", "gps/bremen_2020-03-25.gpx",
+                                  "gps/munich_2014-09-10.gpx"])
+def test_traces_show_reads_every_format(path, capsys):
+    assert main(["traces", "show", str(ROOT / "data" / path), "--json"]) == 0
+    (trip,) = json.loads(capsys.readouterr().out)["trips"]
+    assert trip["distance_m"] > 10_000
+
+
+def test_vehicle_calibrate_json_has_the_coefficients(capsys):
+    args = ["vehicle", "calibrate", "--mass-kg", "1453", "--drag-coefficient", "0.3",
+            "--frontal-area-m2", "2.32", "--cylinders", "4", "--displacement-l", "2.354",
+            "--city-mpg", "22", "--highway-mpg", "31", "--json"]
+    assert main(args) == 0
+    d = json.loads(capsys.readouterr().out)
+    # Kamalanathsharma (2014): 4.7738e-4 and 5.363e-5 for this car (0.5 % / 1 %, as in physics)
+    assert abs(d["alpha0"] / 4.7738e-4 - 1) < 0.005
+    assert abs(d["alpha1"] / 5.363e-5 - 1) < 0.01
+    assert d["alpha2"] == 1e-6
+
+
+def test_vehicle_list_and_mpg(capsys):
+    assert main(["vehicle", "list", "--json"]) == 0
+    names = {v["name"] for v in json.loads(capsys.readouterr().out)}
+    assert {"accord_table2", "f150_table2", "accord", "f150"} <= names
+    assert main(["vehicle", "mpg", "--json"]) == 0
+    rows = json.loads(capsys.readouterr().out)
+    assert all(r["hwfet_mpg"] > r["nycc_mpg"] for r in rows)
+
+
+@pytest.mark.parametrize("args, needle", [
+    (["traces", "show", "data/nope.csv"], "nope.csv"),
+    (["vehicle", "calibrate", "--mass-kg", "0", "--drag-coefficient", "0.3",
+      "--frontal-area-m2", "2.32", "--cylinders", "4", "--displacement-l", "2.4",
+      "--city-mpg", "22", "--highway-mpg", "31"], "mass_kg"),
+    (["run", "scenarios/nope.toml", "--out", "/tmp/x"], "nope.toml"),
+])
+def test_errors_exit_nonzero_without_traceback(args, needle):
+    proc = run_cli(*args)
+    assert proc.returncode != 0
+    assert needle in proc.stderr and "Traceback" not in proc.stderr
+
+
+def test_bad_trace_file_names_file_and_line(tmp_path):
+    bad = tmp_path / "cycle.csv"
+    bad.write_text("time_s,speed_mps\n0,0\n1,3\n1,4\n")
+    proc = run_cli("traces", "show", str(bad))
+    assert proc.returncode != 0 and "Traceback" not in proc.stderr
+    assert "cycle.csv" in proc.stderr and "line 4" in proc.stderr
