@@ -1,0 +1,349 @@
+"""The report's figures: one function per paper figure, arrays in, a matplotlib ``Figure`` out.
+
+Nothing here reads result files or decides what to plot; :mod:`ecosumo.report` gathers the data
+and saves the figures with :func:`save_png`. Figures are built with ``matplotlib.figure.Figure``
+and rendered by the Agg canvas, so no window opens and no global pyplot state is touched.
+Speeds are drawn in m/s, distances in km, fuel in L.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+#: Axis labels of the four IDM parameters (Table 1), with units.
+PARAMETER_LABELS = {"a_m_s2": "max. acceleration a [m/s²]", "b_m_s2": "desired deceleration b [m/s²]",
+                    "T_s": "time headway T [s]", "s0_m": "jam distance s0 [m]"}
+#: Short names of the parameters for legends.
+PARAMETER_SHORT = {"a_m_s2": "a", "b_m_s2": "b", "T_s": "T", "s0_m": "s0"}
+#: Line colour of each traffic kind (other kinds: grey).
+KIND_COLOURS = {"local": "tab:orange", "highway": "tab:blue"}
+#: Resolution of the saved PNGs [dots per inch].
+DPI = 110
+M_PER_KM = 1000.0
+
+
+def save_png(fig: Figure, path: str | os.PathLike) -> None:
+    """Render ``fig`` with the Agg canvas into a PNG file."""
+    FigureCanvasAgg(fig)
+    fig.savefig(os.fspath(path), dpi=DPI)
+
+
+def _grid(n: int, ncols: int, *, panel_w: float = 5.0, panel_h: float = 3.4,
+          title: str = "", sharex: bool = False):
+    """A figure with ``n`` panels on ``ncols`` columns (unused panels hidden); flat axes list."""
+    ncols = max(1, min(ncols, n))
+    nrows = max(1, math.ceil(n / ncols))
+    fig = Figure(figsize=(panel_w * ncols, panel_h * nrows + 0.6), constrained_layout=True)
+    axes = np.atleast_1d(fig.subplots(nrows, ncols, squeeze=False, sharex=sharex)).ravel()
+    for ax in axes[n:]:
+        ax.set_visible(False)
+    if title:
+        fig.suptitle(title)
+    return fig, list(axes[:n])
+
+
+def speed_panels(panels: Mapping[str, Sequence[tuple[str, np.ndarray, np.ndarray]]], *,
+                 x_label: str, title: str) -> Figure:
+    """Figs. 4-5: speed against time or distance, one panel per group of traces.
+
+    Parameters
+    ----------
+    panels : mapping of panel title to list of (label, x, speed_m_s)
+        x in the unit of ``x_label`` (s or km), speed [m/s].
+    """
+    fig, axes = _grid(len(panels), 1, panel_w=11.0, panel_h=3.6, title=title)
+    for ax, (name, lines) in zip(axes, panels.items()):
+        for label, x, v in lines:
+            ax.plot(x, v, lw=0.8, label=label)
+        ax.set_title(name)
+        ax.set_xlabel(x_label)
+        ax.set_ylabel("speed [m/s]")
+        ax.grid(alpha=0.3)
+        if 0 < len(lines) <= 12:
+            ax.legend(fontsize="small", ncol=2, loc="upper right")
+    return fig
+
+
+def traffic_comparison(traces: Sequence[tuple[str, str, np.ndarray, np.ndarray, np.ndarray]], *,
+                       title: str) -> Figure:
+    """Fig. 6: the leader speed of every traffic against time (top) and distance (bottom).
+
+    Parameters
+    ----------
+    traces : list of (label, kind, time_s, speed_m_s, distance_m)
+    """
+    fig, (ax_t, ax_d) = _grid(2, 1, panel_w=11.0, panel_h=3.6, title=title)
+    styles = ("-", "--", ":", "-.")
+    seen: dict[str, int] = {}
+    for label, kind, t, v, d in traces:
+        k = seen.get(kind, 0)
+        seen[kind] = k + 1
+        colour = KIND_COLOURS.get(kind, f"C{(len(seen) + 1) % 10}")
+        style = dict(color=colour, ls=styles[k % len(styles)], lw=0.9,
+                     label=f"{label} ({kind})" if kind else label)
+        ax_t.plot(t, v, **style)
+        ax_d.plot(d / M_PER_KM, v, **style)
+    ax_t.set_xlabel("time [s]")
+    ax_d.set_xlabel("distance [km]")
+    for ax in (ax_t, ax_d):
+        ax.set_ylabel("speed [m/s]")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize="small", ncol=2, loc="upper right")
+    return fig
+
+
+def envelope(time_s: np.ndarray, v_min: np.ndarray, v_max: np.ndarray, v_mean: np.ndarray,
+             leader_speed_m_s: np.ndarray, samples: Sequence[tuple[str, np.ndarray]], *,
+             title: str) -> Figure:
+    """Figs. 7-8: all drivers' speed range (grey), their mean, a few drivers, the leader (red)."""
+    fig, (ax,) = _grid(1, 1, panel_w=11.0, panel_h=4.2, title=title)
+    ax.fill_between(time_s, v_min, v_max, color="0.6", alpha=0.5, lw=0,
+                    label="range of all drivers (min-max)")
+    ax.plot(time_s, v_mean, color="k", lw=0.8, label="mean of all drivers")
+    for i, (label, v) in enumerate(samples):
+        ax.plot(time_s, v, lw=0.6, color=f"C{(i + 2) % 10}", alpha=0.9, label=label)
+    ax.plot(time_s, leader_speed_m_s, color="red", lw=1.0, label="leader (traffic trace)")
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("speed [m/s]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize="small", ncol=2, loc="upper right")
+    return fig
+
+
+def trip_distances(panels: Sequence[dict], *, title: str, ncols: int = 2) -> Figure:
+    """Fig. 9: histogram of each driver's trip distance minus the leader's, kept and set aside.
+
+    Each panel dict: ``title``, ``distance_m`` (array), ``kept`` (bool array),
+    ``leader_m`` (float), ``tolerance_pct`` (float). The requirement's band is drawn where it
+    falls inside the plotted range and written in the legend.
+    """
+    fig, axes = _grid(len(panels), ncols, panel_w=5.5, title=title)
+    for ax, p in zip(axes, panels):
+        dev = np.asarray(p["distance_m"], float) - p["leader_m"]
+        kept = np.asarray(p["kept"], bool)
+        tol = p["leader_m"] * p["tolerance_pct"] / 100.0
+        lo, hi = float(dev.min()), float(dev.max())
+        if hi - lo < 1e-3:
+            lo, hi = lo - 0.5, hi + 0.5
+        edges = np.linspace(lo, hi, 31)
+        ax.hist([dev[kept], dev[~kept]], bins=edges, stacked=True, color=["tab:blue", "tab:red"],
+                label=[f"kept ({kept.sum()})", f"set aside ({(~kept).sum()})"])
+        ax.axvline(0.0, color="k", lw=1.0, label=f"leader: {p['leader_m'] / M_PER_KM:.2f} km")
+        for x in (-tol, tol):
+            if lo <= x <= hi:
+                ax.axvline(x, color="k", ls="--", lw=0.8)
+        ax.plot([], [], color="k", ls="--", lw=0.8,
+                label=f"requirement ±{p['tolerance_pct']:g} % = ±{tol:.0f} m")
+        ax.set_title(p["title"])
+        ax.set_xlabel("trip distance − leader's [m]")
+        ax.set_ylabel("drivers")
+        ax.legend(fontsize="small")
+    return fig
+
+
+def dcor_convergence(panels: Sequence[tuple[str, Mapping[str, tuple[np.ndarray, np.ndarray]]]], *,
+                     title: str) -> Figure:
+    """Figs. 10-11: distance correlation of each parameter with fuel against the driver count.
+
+    Parameters
+    ----------
+    panels : list of (panel title, {parameter: (n, dcor)})
+    """
+    fig, axes = _grid(len(panels), 2, panel_w=5.5, title=title)
+    for ax, (name, curves) in zip(axes, panels):
+        for p, (n, r) in curves.items():
+            ax.plot(n, r, marker=".", lw=1.0, label=PARAMETER_SHORT.get(p, p))
+        ax.axhline(0.0, color="k", lw=0.5)
+        ax.set_title(name)
+        ax.set_xlabel("number of drivers")
+        ax.set_ylabel("bias-corrected dCor² [-]")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize="small")
+    return fig
+
+
+def fuel_vs_acceleration(panels: Sequence[dict], *, title: str, ncols: int) -> Figure:
+    """Fig. 12: trip fuel of every driver against its maximum acceleration, with the quintic.
+
+    Each panel dict: ``title``, ``a_m_s2``, ``fuel_l`` (arrays), ``coefficients`` (z1..z6 or
+    None), ``note`` (text drawn in the corner).
+    """
+    fig, axes = _grid(len(panels), ncols, panel_w=5.0, panel_h=3.4, title=title)
+    for ax, p in zip(axes, panels):
+        a = np.asarray(p["a_m_s2"], float)
+        ax.scatter(a, p["fuel_l"], s=6, alpha=0.6, color="tab:blue", label="drivers")
+        if p.get("coefficients") is not None and a.size:
+            x = np.linspace(a.min(), a.max(), 200)
+            ax.plot(x, np.polyval(p["coefficients"], x), color="red", lw=1.2,
+                    label="quintic, eq. (10)")
+        ax.set_title(p["title"])
+        ax.set_xlabel(PARAMETER_LABELS["a_m_s2"])
+        ax.set_ylabel("trip fuel [L]")
+        ax.grid(alpha=0.3)
+        if p.get("note"):
+            ax.text(0.02, 0.97, p["note"], transform=ax.transAxes, va="top", fontsize="small",
+                    bbox=dict(facecolor="white", alpha=0.7, lw=0))
+        ax.legend(fontsize="small", loc="lower right")
+    return fig
+
+
+def population_parameters(values: Mapping[str, np.ndarray], ranges: Mapping[str, tuple[float, float]],
+                    relative_sd: float, *, title: str) -> Figure:
+    """Fig. 14: histograms of the test drivers' parameters with the eq. (22) normal density."""
+    fig, axes = _grid(len(values), 2, panel_w=5.0, title=title)
+    for ax, (p, v) in zip(axes, values.items()):
+        v = np.asarray(v, float)
+        lo, hi = ranges[p]
+        mid = 0.5 * (lo + hi)
+        sd = relative_sd * mid
+        ax.hist(v, bins=20, density=True, color="tab:blue", alpha=0.6, label=f"test drivers ({v.size})")
+        x = np.linspace(mid - 4 * sd, mid + 4 * sd, 200)
+        ax.plot(x, np.exp(-0.5 * ((x - mid) / sd) ** 2) / (sd * math.sqrt(2 * math.pi)),
+                color="red", lw=1.2, label=f"N({mid:g}, ({relative_sd:g}·{mid:g})²), eq. (22)")
+        ax.axvline(lo, color="k", ls=":", lw=0.8, label="Table 1 range")
+        ax.axvline(hi, color="k", ls=":", lw=0.8)
+        ax.set_xlabel(PARAMETER_LABELS.get(p, p))
+        ax.set_ylabel("probability density [1/unit]")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize="small")
+    return fig
+
+
+def predicted_vs_observed(panels: Sequence[dict], *, title: str, ncols: int) -> Figure:
+    """Fig. 15: GPR-predicted against simulated trip fuel, cross-validation and test set.
+
+    Each panel dict: ``title``, ``cv`` and ``test`` as (observed, predicted) arrays or None,
+    ``note``.
+    """
+    fig, axes = _grid(len(panels), ncols, panel_w=4.6, panel_h=4.0, title=title)
+    for ax, p in zip(axes, panels):
+        pts = []
+        if p.get("cv") is not None:
+            obs, pred = p["cv"]
+            ax.scatter(obs, pred, s=6, alpha=0.5, color="0.45", label="5-fold CV (training drivers)")
+            pts += [obs, pred]
+        if p.get("test") is not None:
+            obs, pred = p["test"]
+            ax.scatter(obs, pred, s=7, alpha=0.7, color="red", label="model test, eq. (22) drivers")
+            pts += [obs, pred]
+        if pts:
+            allv = np.concatenate([np.asarray(x, float) for x in pts])
+            lo, hi = allv.min(), allv.max()
+            ax.plot([lo, hi], [lo, hi], color="tab:blue", lw=1.2, label="perfect prediction")
+        ax.set_title(p["title"])
+        ax.set_xlabel("simulated trip fuel [L]")
+        ax.set_ylabel("GPR-predicted trip fuel [L]")
+        ax.grid(alpha=0.3)
+        if p.get("note"):
+            ax.text(0.02, 0.97, p["note"], transform=ax.transAxes, va="top", fontsize="small",
+                    bbox=dict(facecolor="white", alpha=0.7, lw=0))
+        ax.legend(fontsize="small", loc="lower right")
+    return fig
+
+
+def predicted_distributions(panels: Sequence[dict], *, title: str, ncols: int) -> Figure:
+    """Fig. 16: binned true and predicted fuel distributions (the P and Q of eq. (23)).
+
+    Each panel dict: ``title``, ``edges``, ``p``, ``q`` (from
+    :func:`ecosumo.analysis.kl.histogram_pmfs`), ``note``.
+    """
+    fig, axes = _grid(len(panels), ncols, panel_w=5.0, panel_h=3.4, title=title)
+    for ax, p in zip(axes, panels):
+        edges = np.asarray(p["edges"], float)
+        ax.stairs(p["p"], edges, color="tab:blue", lw=1.4, label="true P (simulated)")
+        ax.stairs(p["q"], edges, color="red", lw=1.2, ls="--", label="predicted Q (GPR)")
+        ax.set_title(p["title"])
+        ax.set_xlabel("trip fuel [L]")
+        ax.set_ylabel("probability per bin [-]")
+        ax.grid(alpha=0.3)
+        if p.get("note"):
+            ax.text(0.02, 0.97, p["note"], transform=ax.transAxes, va="top", fontsize="small",
+                    bbox=dict(facecolor="white", alpha=0.7, lw=0))
+        ax.legend(fontsize="small", loc="upper right")
+    return fig
+
+
+def emission_means(scenarios: Sequence[str], models: Sequence[str], mean_l: np.ndarray, *,
+                   title: str) -> Figure:
+    """Mean trip fuel of each scenario under the paper's model and each SUMO model (bars).
+
+    ``mean_l`` has shape (len(scenarios), len(models)); NaN where a model does not apply (those
+    bars are left out and the others of the scenario close up). Model 0 is drawn in black.
+    """
+    mean_l = np.asarray(mean_l, float)
+    per = max(1, int(np.isfinite(mean_l).sum(axis=1).max(initial=1)))
+    fig, (ax,) = _grid(1, 1, panel_w=min(18.0, max(8.0, 0.45 * per * len(scenarios) + 3.0)),
+                       panel_h=4.8, title=title)
+    step = 0.8 / per
+    labelled: set[int] = set()
+    for i in range(len(scenarios)):
+        cols = [j for j in range(len(models)) if np.isfinite(mean_l[i, j])]
+        for k, j in enumerate(cols):
+            x = i - 0.5 * step * len(cols) + step * (k + 0.5)
+            ax.bar(x, mean_l[i, j], width=step, color="k" if j == 0 else f"C{j % 10}",
+                   label=None if j in labelled else models[j])
+            labelled.add(j)
+    ax.set_xticks(np.arange(len(scenarios)), list(scenarios), rotation=15, ha="right",
+                  fontsize="small")
+    ax.set_ylabel("mean trip fuel [L]")
+    ax.grid(alpha=0.3, axis="y")
+    ax.legend(fontsize="small", ncol=3, loc="upper center", bbox_to_anchor=(0.5, -0.18))
+    return fig
+
+
+def emission_scatter(panels: Sequence[dict], *, title: str, ncols: int) -> Figure:
+    """Per driver: each SUMO model's trip fuel against the paper model's, both relative to mean.
+
+    Drawn as the deviation from each model's own mean [%], so that drivers are compared across
+    models whose levels differ (the levels are in :func:`emission_means`); on the 1:1 line a
+    model ranks and spaces the drivers exactly as the paper's does.
+    Each panel dict: ``title``, ``paper_l`` (array), ``models`` {label: array}.
+    """
+    fig, axes = _grid(len(panels), ncols, panel_w=4.8, panel_h=4.0, title=title)
+    for ax, p in zip(axes, panels):
+        x = np.asarray(p["paper_l"], float)
+        xr = (x / x.mean() - 1.0) * 100.0
+        allv = [xr]
+        for j, (label, y) in enumerate(p["models"].items()):
+            y = np.asarray(y, float)
+            yr = (y / y.mean() - 1.0) * 100.0
+            ax.scatter(xr, yr, s=6, alpha=0.6, color=f"C{(j + 1) % 10}", label=label)
+            allv.append(yr)
+        v = np.concatenate(allv)
+        ax.plot([v.min(), v.max()], [v.min(), v.max()], color="k", lw=0.8, label="1:1")
+        ax.set_title(p["title"])
+        ax.set_xlabel("paper model eq. (5): fuel − its mean [%]")
+        ax.set_ylabel("SUMO model: fuel − its mean [%]")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize="x-small")
+    return fig
+
+
+def route_fuel(vehicles: Sequence[str], per_vehicle: Mapping[str, Sequence[tuple[str, np.ndarray, np.ndarray]]],
+               *, title: str) -> Figure:
+    """Route level: trip fuel and fuel per distance per traffic (box over drivers), per vehicle.
+
+    ``per_vehicle[v]`` is a list of (traffic label, fuel_l array, l_per_100km array).
+    """
+    n_traffic = max((len(per_vehicle[v]) for v in vehicles), default=1)
+    fig = Figure(figsize=(max(6.0, 0.9 * n_traffic + 2.5) * len(vehicles), 7.6),
+                 constrained_layout=True)
+    axes = fig.subplots(2, len(vehicles), squeeze=False)
+    fig.suptitle(title)
+    for j, v in enumerate(vehicles):
+        rows = per_vehicle[v]
+        labels = [r[0] for r in rows]
+        for i, (col, unit) in enumerate(((1, "trip fuel [L]"), (2, "fuel per distance [L/100 km]"))):
+            ax = axes[i, j]
+            ax.boxplot([r[col] for r in rows], tick_labels=labels)
+            ax.set_ylabel(unit)
+            ax.set_title(v if i == 0 else f"{v}: per distance")
+            ax.tick_params(axis="x", labelrotation=30, labelsize="small")
+            ax.grid(alpha=0.3, axis="y")
+    return fig

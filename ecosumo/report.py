@@ -1,0 +1,874 @@
+"""The HTML report of a results folder: every table and figure, the paper's numbers beside ours.
+
+:func:`write_report` reads only the results folder (``manifest.json`` with the resolved scenario,
+``drivers.parquet``, ``test_drivers.parquet``, ``envelopes/``, ``tables/``, ``analysis/``; see
+:mod:`ecosumo.study`) plus the trace files the manifest names, and writes ``DIR/figures/*.png``
+and ``DIR/report.html`` (figures referenced relatively, tables as HTML). The paper's numbers come
+from ``data/paper_results.toml``; every sentence comparing them with ours is generated from the
+numbers, never tuned. Plotting lives in :mod:`ecosumo.figures`.
+"""
+
+from __future__ import annotations
+
+import html
+import json
+import math
+import re
+import time
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ecosumo import figures as F
+from ecosumo.drivers import PARAMETERS, TEST_RELATIVE_SD
+from ecosumo.errors import EcosumoError, InputError
+
+#: The paper's own numbers (Tables 3-5 and the text), keyed by traffic kind and vehicle category.
+PAPER_RESULTS_PATH = Path(__file__).resolve().parents[1] / "data" / "paper_results.toml"
+PAPER_TRAFFIC = {"local": "Local (“Transient” in Tables 4-5)", "highway": "Highway"}
+PAPER_VEHICLE = {"car": "Passenger Car (Honda Accord)", "truck": "Light-Duty Truck (Ford F150)"}
+#: Days and parts of the day whose trips make the "week of commute" of Figs. 4-5.
+COMMUTE_DAYS = ("Monday", "Tuesday", "Wednesday", "Thursday")
+COMMUTE_PERIODS = ("morning", "afternoon")
+#: Follower trajectories drawn in Figs. 7-8 beside the envelope.
+SAMPLE_DRIVERS = 4
+#: Groups of drivers by maximum acceleration in the route table ("deciles").
+A_GROUPS = 10
+NO_PAPER = "no paper counterpart"
+SHORT = F.PARAMETER_SHORT
+
+
+# --- loading ----------------------------------------------------------------------------------
+
+
+@dataclass
+class Results:
+    """Everything the report reads from a results folder."""
+
+    out_dir: Path
+    manifest: dict
+    drivers: pd.DataFrame
+    test_drivers: pd.DataFrame | None
+    tables: dict[str, pd.DataFrame]
+    settings: dict
+    paper: dict
+    paper_keys: dict = field(default_factory=dict)  # "traffic/vehicle" -> (kind, category) or None
+    vehicle_info: dict = field(default_factory=dict)
+
+    @property
+    def scenario(self) -> dict:
+        return self.manifest["scenario"]
+
+    @property
+    def step_s(self) -> float:
+        return float(self.scenario.get("step_s", 0.1))
+
+    def scenario_labels(self) -> list[tuple[str, str, str]]:
+        """(label, traffic, vehicle) in scenario order."""
+        return [(f"{t['name']}/{v}", t["name"], v) for t in self.scenario["traffic"]
+                for v in self.scenario["vehicles"]]
+
+
+def _read_csv(path: Path) -> pd.DataFrame:
+    try:
+        return pd.read_csv(path)
+    except (FileNotFoundError, pd.errors.EmptyDataError):
+        return pd.DataFrame()
+
+
+def load_paper_results(path: str | Path | None = None) -> dict:
+    """The paper's numbers, ``data/paper_results.toml`` (see its header for the sources)."""
+    p = Path(path) if path is not None else PAPER_RESULTS_PATH
+    try:
+        return tomllib.loads(p.read_text())
+    except (OSError, tomllib.TOMLDecodeError) as exc:
+        raise InputError(str(p), f"cannot read the paper's numbers ({exc})",
+                         "restore data/paper_results.toml from the repository") from None
+
+
+def vehicle_category(kind: str) -> str | None:
+    """The paper's vehicle category of a catalogue ``kind``: "car", "truck" or None."""
+    k = (kind or "").lower()
+    if k == "passenger_car":
+        return "car"
+    return "truck" if "truck" in k else None
+
+
+def paper_key(traffic_kind: str, vehicle_kind: str) -> tuple[str, str] | None:
+    """Key into paper_results.toml, or None when the scenario has no paper counterpart."""
+    t = (traffic_kind or "").lower()
+    cat = vehicle_category(vehicle_kind)
+    return (t, cat) if t in PAPER_TRAFFIC and cat else None
+
+
+def load_results(out_dir: str | Path) -> Results:
+    out_dir = Path(out_dir)
+    mpath = out_dir / "manifest.json"
+    if not mpath.exists():
+        raise InputError(str(out_dir), "no manifest.json: not a results folder",
+                         "give the --out folder of an `ecosumo run`")
+    manifest = json.loads(mpath.read_text())
+    if not (out_dir / "drivers.parquet").exists():
+        raise EcosumoError(f"{out_dir} has no drivers.parquet (run status "
+                           f"{manifest.get('status', '?')}): finish it with ecosumo run ... --resume")
+    test_path = out_dir / "test_drivers.parquet"
+    tables = {p.stem: _read_csv(p) for p in sorted((out_dir / "tables").glob("*.csv"))}
+    settings_path = out_dir / "analysis" / "settings.json"
+    res = Results(out_dir=out_dir, manifest=manifest,
+                  drivers=pd.read_parquet(out_dir / "drivers.parquet"),
+                  test_drivers=pd.read_parquet(test_path) if test_path.exists() else None,
+                  tables=tables, paper=load_paper_results(),
+                  settings=json.loads(settings_path.read_text()) if settings_path.exists() else {})
+    from ecosumo.vehicles import load_vehicles
+
+    try:
+        catalogue = load_vehicles()
+    except InputError:
+        catalogue = {}
+    kinds = {t["name"]: t.get("kind", "") for t in res.scenario["traffic"]}
+    for v in res.scenario["vehicles"]:
+        veh = catalogue.get(v)
+        res.vehicle_info[v] = {"kind": veh.kind if veh else "", "description": veh.description if veh
+                               else "(not in data/vehicles.toml)",
+                               "coefficients": veh.coefficients_from if veh else ""}
+    for label, traffic, v in res.scenario_labels():
+        res.paper_keys[label] = paper_key(kinds[traffic], res.vehicle_info[v]["kind"])
+    return res
+
+
+def table(res: Results, name: str) -> pd.DataFrame:
+    return res.tables.get(name, pd.DataFrame())
+
+
+def paper_value(res: Results, section: str, key: tuple[str, str] | None):
+    if key is None:
+        return None
+    return res.paper.get(section, {}).get(key[0], {}).get(key[1])
+
+
+# --- formatting -------------------------------------------------------------------------------
+
+
+def fmt(x, spec: str = ".4g") -> str:
+    """A number for the report: NaN and None as a dash, never as "nan"."""
+    if x is None:
+        return "—"
+    if isinstance(x, (bool, np.bool_)):
+        return "yes" if x else "no"
+    if isinstance(x, (int, np.integer)):
+        return str(int(x))
+    if isinstance(x, (float, np.floating)):
+        if not math.isfinite(float(x)):
+            return "—"
+        if spec == ".4g" and 1e3 <= abs(float(x)) < 1e9:  # lengths in m, times in s: no exponent
+            spec = ".0f"
+        return format(float(x), spec).replace("-", "−")
+    return str(x)
+
+
+def html_table(columns: list[str], rows: list[list], *, spec: str = ".4g") -> str:
+    head = "".join(f"<th>{html.escape(c)}</th>" for c in columns)
+    body = "".join("<tr>" + "".join(f"<td>{html.escape(fmt(v, spec))}</td>" for v in r) + "</tr>"
+                   for r in rows)
+    return f'<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>'
+
+
+def frame_table(df: pd.DataFrame, columns: list[str] | None = None, *, spec: str = ".4g") -> str:
+    if df.empty:
+        return "<p><em>(empty)</em></p>"
+    cols = [c for c in (columns or list(df.columns)) if c in df.columns]
+    return html_table(cols, df[cols].values.tolist(), spec=spec)
+
+
+def para(text: str) -> str:
+    return f"<p>{html.escape(text)}</p>"
+
+
+def bullets(items: list[str]) -> str:
+    return "<ul>" + "".join(f"<li>{html.escape(i)}</li>" for i in items) + "</ul>" if items else ""
+
+
+def _safe(name: str) -> str:
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", name)
+
+
+def _ranking(values: dict[str, float]) -> list[str]:
+    return sorted(values, key=lambda p: -values[p])
+
+
+def _relation(ours: float, paper: float, higher: str = "higher", lower: str = "lower") -> str:
+    if not (math.isfinite(ours) and math.isfinite(paper)):
+        return ""
+    return higher if ours > paper else lower if ours < paper else "equal"
+
+
+# --- comparisons (sentences generated from the numbers) ---------------------------------------
+
+
+def compare_dcor(ours: dict[str, float], p_values: dict[str, float], alpha: float,
+                 paper: dict[str, float] | None, paper_significant: list[str] | None) -> str:
+    """One sentence on Table 3: dominant parameter, order, significant set, dominance ratio."""
+    mine = _ranking(ours)
+    sig = [p for p in PARAMETERS if p in p_values and p_values[p] < alpha]
+    ratio = ours[mine[0]] / ours[mine[1]] if len(mine) > 1 and ours[mine[1]] > 0 else None
+    own = (f"ours: order {' > '.join(SHORT[p] for p in mine)}, significant (p < {alpha:g}): "
+           f"{', '.join(SHORT[p] for p in sig) or 'none'}")
+    if paper is None:
+        return f"{own}; {NO_PAPER}."
+    theirs = _ranking(paper)
+    psig = [p for p in PARAMETERS if p in (paper_significant or [])]
+    dom = "agrees" if mine[0] == theirs[0] else "disagrees"
+    parts = [f"Dominant parameter {dom} (ours {SHORT[mine[0]]} {fmt(ours[mine[0]], '.3f')}, paper "
+             f"{SHORT[theirs[0]]} {fmt(paper[theirs[0]], '.4f')})",
+             f"full order {'agrees' if mine == theirs else 'differs'} (ours "
+             f"{' > '.join(SHORT[p] for p in mine)}, paper {' > '.join(SHORT[p] for p in theirs)})"]
+    if set(sig) == set(psig):
+        parts.append(f"significant set agrees ({', '.join(SHORT[p] for p in sig) or 'none'})")
+    else:
+        only_o = [SHORT[p] for p in sig if p not in psig]
+        only_p = [SHORT[p] for p in psig if p not in sig]
+        parts.append("significant set differs (" + "; ".join(
+            x for x in (f"only ours: {', '.join(only_o)}" if only_o else "",
+                        f"only the paper's: {', '.join(only_p)}" if only_p else "") if x) + ")")
+    pratio = paper[theirs[0]] / paper[theirs[1]] if paper[theirs[1]] > 0 else None
+    if ratio is None:
+        parts.append("our second strongest is ≤ 0, so the strongest dominates completely")
+    else:
+        holds = "holds" if ratio >= 10 else "does not hold"
+        parts.append(f"strongest / second strongest: ours {ratio:.1f}×, paper "
+                     f"{fmt(pratio, '.1f')}× (the paper's 'at least one order of magnitude' "
+                     f"{holds} in ours)")
+    return "; ".join(parts) + "."
+
+
+def _paper_where(text: str, x: float) -> str:
+    nums = [float(n) for n in re.findall(r"\d+(?:\.\d+)?", text)]
+    if len(nums) >= 2:
+        inside = "inside" if nums[0] <= x <= nums[1] else "outside"
+        return f"paper: {text} m/s², ours {inside}"
+    if nums:
+        return f"paper: {text} m/s², ours {abs(x - nums[0]):.2f} m/s² away"
+    return f"paper: {text}"
+
+
+def compare_quintic(q: pd.Series, paper: dict | None, spread_paper: float | None,
+                    extremes: dict | None) -> str:
+    own = (f"Fitted curve lowest at a = {q['x_bottom']:.2f} m/s², highest at a = "
+           f"{q['x_peak']:.2f} m/s², spread {q['spread_pct']:.1f} %")
+    if paper is None:
+        return f"{own}; {NO_PAPER}."
+    parts = [f"R² ours {q['r2']:.3f} vs paper {paper['r2']:.4g} ({_relation(q['r2'], paper['r2'])})",
+             f"RMSE ours {q['rmse_l']:.4g} L vs paper {paper['rmse_l']:.4g} L "
+             f"(×{q['rmse_l'] / paper['rmse_l']:.2f})"]
+    if spread_paper is not None:
+        parts.append(f"bottom-to-peak spread ours {q['spread_pct']:.1f} % vs paper {spread_paper:g} %")
+    if extremes:
+        parts.append(f"lowest fuel at a = {q['x_bottom']:.2f} m/s² ("
+                     f"{_paper_where(extremes['lowest'], q['x_bottom'])})")
+        parts.append(f"peak at a = {q['x_peak']:.2f} m/s² ({_paper_where(extremes['peak'], q['x_peak'])})")
+    return "; ".join(parts) + "."
+
+
+def compare_gpr(g: pd.Series, q: pd.Series | None, paper: dict | None) -> str:
+    parts = []
+    if paper is not None:
+        parts.append(f"R² ours {g['r2']:.3f} vs paper {paper['r2']:.2f} "
+                     f"({_relation(g['r2'], paper['r2'])}); RMSE ours {g['rmse_l']:.4g} L vs "
+                     f"paper {paper['rmse_l']:.4g} L (×{g['rmse_l'] / paper['rmse_l']:.2f})")
+    else:
+        parts.append(NO_PAPER)
+    if q is not None:
+        better = g["r2"] > q["r2"] and g["rmse_l"] < q["rmse_l"]
+        parts.append(f"GPR vs our quintic: R² {g['r2']:.3f} vs {q['r2']:.3f}, RMSE {g['rmse_l']:.4g} "
+                     f"vs {q['rmse_l']:.4g} L: GPR {'better on both' if better else 'not better on both'}"
+                     " (paper: GPR better in all four scenarios)")
+    return f"Inputs {g['features']}: " + "; ".join(parts) + "."
+
+
+# --- the report -------------------------------------------------------------------------------
+
+
+class _Writer:
+    def __init__(self, res: Results):
+        self.res = res
+        self.fig_dir = res.out_dir / "figures"
+        self.fig_dir.mkdir(exist_ok=True)
+        self.figures: list[str] = []
+        self.name = res.scenario.get("name", "?")
+
+    def figure(self, fig, name: str, caption: str) -> str:
+        F.save_png(fig, self.fig_dir / name)
+        self.figures.append(name)
+        return (f'<figure><img src="figures/{html.escape(name)}" alt="{html.escape(caption)}">'
+                f"<figcaption>{html.escape(caption)}</figcaption></figure>")
+
+    def kept(self, traffic: str, vehicle: str) -> pd.DataFrame:
+        d = self.res.drivers
+        return d[(d["traffic"] == traffic) & (d["vehicle"] == vehicle) & d["kept"]].sort_values("driver")
+
+
+def _header(w: _Writer) -> str:
+    res, sc, m = w.res, w.res.scenario, w.res.manifest
+    a = sc.get("analysis", {})
+    out = [html_table(["item", "value"], [
+        ["scenario", sc.get("name")], ["scenario file", sc.get("path")],
+        ["engine", m.get("engine", sc.get("engine"))], ["seed", m.get("seed", sc.get("seed"))],
+        ["training drivers (Table 1, uniform)", sc.get("drivers")],
+        ["test drivers (eq. 22)", a.get("test_drivers", 0)],
+        ["traffic", ", ".join(f"{t['name']} ({t.get('kind') or 'no kind'})" for t in sc["traffic"])],
+        ["vehicles", ", ".join(sc["vehicles"])], ["step [s]", sc.get("step_s")],
+        ["status", m.get("status")], ["started", m.get("started_at")],
+        ["finished", m.get("finished_at")], ["workers", m.get("workers")],
+        ["report written", time.strftime("%Y-%m-%dT%H:%M:%S")]])]
+    if m.get("status") != "complete":
+        out.append(para(f"Warning: the run's status is {m.get('status')!r}, not 'complete'; "
+                        "numbers may be partial."))
+    timings = m.get("timings_s", {})
+    out.append("<h3>Timings</h3>" + html_table(["stage", "wall time [s]"],
+                                               [[k, v] for k, v in timings.items()]))
+    out.append("<h3>Vehicles</h3>" + html_table(
+        ["vehicle", "kind", "coefficients", "paper column", "description"],
+        [[v, i["kind"], i["coefficients"], PAPER_VEHICLE.get(vehicle_category(i["kind"]), NO_PAPER),
+          i["description"]] for v, i in res.vehicle_info.items()]))
+    out.append("<h3>Versions</h3>" + html_table(
+        ["package", "version"], [[k, v if v is not None else "not installed"]
+                                 for k, v in m.get("versions", {}).items()]))
+    cmd = (f"ecosumo run {sc.get('path')} --out {res.out_dir} --drivers {sc.get('drivers')} "
+           f"--test-drivers {a.get('test_drivers', 0)} --engine {m.get('engine', sc.get('engine'))}")
+    if m.get("identity", {}).get("save_trajectories"):
+        cmd += " --save-trajectories"
+    out.append("<h3>How to reproduce</h3><pre>" + html.escape(cmd) + "\n" +
+               html.escape(f"ecosumo report {res.out_dir}") + "</pre>")
+    out.append(para("Same scenario file, seed, engine and driver counts give the same drivers and "
+                    "the same numbers; the worker count does not change results."))
+    return "".join(out)
+
+
+def _requirement(w: _Writer) -> str:
+    res = w.res
+    sc = res.scenario
+    out = [para(f"Requirement (Section III.B, 'approximately equal travel time and distance'): trip "
+                f"distance within ±{sc.get('max_distance_deviation_pct')} % of the leader's, travel "
+                f"time at most {sc.get('max_travel_time_excess_pct')} % longer, no collision, at "
+                "rest before the end. Drivers that miss it are set aside (kept in drivers.parquet "
+                "with the reason) and left out of every statistic.")]
+    rows, panels = [], []
+    first_vehicle = sc["vehicles"][0]
+    for group, df in (("training", res.drivers), ("test", res.test_drivers)):
+        if df is None:
+            continue
+        for t in sc["traffic"]:
+            sub = df[(df["traffic"] == t["name"]) & (df["vehicle"] == first_vehicle)]
+            if sub.empty:
+                continue
+            reasons = sub.loc[~sub["kept"], "set_aside"].value_counts()
+            rows.append([group, t["name"], t.get("kind", ""), len(sub), int(sub["kept"].sum()),
+                         int((~sub["kept"]).sum()),
+                         "; ".join(f"{n} × {r}" for r, n in reasons.items()) or "none",
+                         int((sub["collisions"] > 0).sum()), int(sub["emergency_brakings"].sum()),
+                         float(sub["min_gap_m"].min())])
+            if group == "training":
+                panels.append({"title": f"{t['name']} ({t.get('kind') or 'no kind'})",
+                               "distance_m": sub["distance_m"].to_numpy(),
+                               "kept": sub["kept"].to_numpy(),
+                               "leader_m": float(sub["leader_distance_m"].iloc[0]),
+                               "tolerance_pct": float(sc.get("max_distance_deviation_pct", 1.0))})
+    out.append(html_table(["group", "traffic", "kind", "drivers", "kept", "set aside", "why",
+                           "drivers with collisions", "emergency brakings", "min gap [m]"], rows))
+    n_all = sum(r[3] for r in rows)
+    n_out = sum(r[5] for r in rows)
+    n_col = sum(r[7] for r in rows)
+    out.append(para(f"In all: {n_out} of {n_all} simulated drivers set aside ({n_col} with a "
+                    "collision). The simulation is the same for every vehicle, so the counts hold "
+                    "for each vehicle."))
+    req = table(res, "requirement")
+    if not req.empty:
+        out.append("<h3>tables/requirement.csv</h3>" + frame_table(req))
+    out.append(w.figure(F.trip_distances(panels, title=f"{w.name}: trip distances of all drivers "
+                                         "(paper Fig. 9)", ncols=min(2, len(panels))),
+                        "fig09_trip_distances.png",
+                        "Fig. 9 counterpart: trip distance of every training driver, per traffic."))
+    return "".join(out)
+
+
+def _cmap_folder(trace_path: str) -> Path | None:
+    from ecosumo.traces.logger import DAY_FILE_RE, TRIPS_FILE
+
+    p = Path(trace_path)
+    if p.is_dir() and (p / TRIPS_FILE).exists():
+        return p
+    if p.name == TRIPS_FILE or (DAY_FILE_RE.match(p.name) and (p.parent / TRIPS_FILE).exists()):
+        return p.parent
+    return None
+
+
+def week_trips(folder: Path) -> dict[str, list]:
+    """Every Monday-Thursday commute trip of a CMAP folder: {period: [(label, Trace)]}."""
+    from ecosumo.traces.io import load_traces
+    from ecosumo.traces.logger import select_trip
+
+    traces = load_traces(folder)
+    dates = sorted({t.meta["start"][:10] for t in traces if t.meta.get("weekday") in COMMUTE_DAYS})
+    out: dict[str, list] = {p: [] for p in COMMUTE_PERIODS}
+    for d in dates:
+        for period in COMMUTE_PERIODS:
+            try:
+                tr = select_trip(traces, day=d, period=period)
+            except InputError:
+                continue
+            out[period].append((f"{tr.meta['weekday'][:3]} {tr.name}", tr))
+    return {k: v for k, v in out.items() if v}
+
+
+def _traffic_figures(w: _Writer) -> str:
+    from ecosumo.batch import traffic_trace
+
+    res = w.res
+    out = []
+    try:
+        leaders = [(t, traffic_trace(t, res.step_s)) for t in res.scenario["traffic"]]
+    except (InputError, OSError) as exc:  # e.g. a results folder moved away from its traces
+        return para(f"The traffic traces named in manifest.json cannot be read ({exc}); Figs. 4-6 "
+                    "are left out.")
+    folders = sorted({str(f) for t, _ in leaders if (f := _cmap_folder(t["trace"])) is not None})
+    groups = []
+    for k, folder in enumerate(folders):
+        trips = week_trips(Path(folder))
+        groups.append((f"_{k + 1}" if len(folders) > 1 else "",
+                       f"every Monday-Thursday commute trip of {Path(folder).name}",
+                       {f"{p} trips": v for p, v in trips.items()}))
+    if not folders:
+        groups.append(("", "the scenario's traffic traces",
+                       {"traffic": [(t["name"], tr) for t, tr in leaders]}))
+    for suffix, what, panels in groups:
+        for fig_no, x_name, x_label in (("04", "time", "time [s]"), ("05", "distance", "distance [km]")):
+            data = {name: [(lab, tr.time_s if x_name == "time" else tr.distance_m / F.M_PER_KM,
+                            tr.speed_m_s) for lab, tr in lines] for name, lines in panels.items()}
+            fig = F.speed_panels(data, x_label=x_label, title=f"{w.name}: speed against {x_name}, {what}")
+            out.append(w.figure(fig, f"fig{fig_no}_speed_{x_name}_week{suffix}.png",
+                                f"Fig. {int(fig_no)} counterpart: speed against {x_name}, {what} "
+                                "(as logged, gaps filled)."))
+    kinds = sorted({t.get("kind") or "no kind" for t, _ in leaders})
+    fig = F.traffic_comparison([(t["name"], t.get("kind", ""), tr.time_s, tr.speed_m_s, tr.distance_m)
+                                for t, tr in leaders],
+                               title=f"{w.name}: leader speed of each traffic ({' vs '.join(kinds)})")
+    out.append(w.figure(fig, "fig06_traffic_speeds.png",
+                        "Fig. 6 counterpart: the leaders the drivers follow (prepared: at rest at both "
+                        "ends, on the simulation grid)."))
+    return "".join(out)
+
+
+def _envelopes(w: _Writer) -> str:
+    res = w.res
+    out = []
+    first_vehicle = res.scenario["vehicles"][0]
+    for t in res.scenario["traffic"]:
+        path = res.out_dir / "envelopes" / f"{t['name']}.npz"
+        if not path.exists():
+            out.append(para(f"{t['name']}: no envelope file ({path.name})."))
+            continue
+        e = np.load(path)
+        d = res.drivers
+        params = d[(d["traffic"] == t["name"]) & (d["vehicle"] == first_vehicle)].set_index("driver")
+        samples = []  # (a, label, speed) of the saved drivers; draw a few spanning a
+        for i, drv in enumerate(e["sample_driver"]):
+            p = params.loc[int(drv)] if int(drv) in params.index else None
+            lab = f"driver {int(drv)}" + (f": a = {p['a_m_s2']:.2f} m/s², T = {p['T_s']:.2f} s"
+                                          if p is not None else "")
+            samples.append((p["a_m_s2"] if p is not None else i, lab, e["sample_speed"][i]))
+        samples.sort(key=lambda x: x[0])
+        pick = sorted({int(round(k)) for k in np.linspace(0, len(samples) - 1, SAMPLE_DRIVERS)}) \
+            if samples else []
+        samples = [samples[k][1:] for k in pick]
+        fig = F.envelope(e["time_s"], e["v_min"], e["v_max"], e["v_mean"], e["leader_speed_m_s"],
+                         samples, title=f"{w.name}: speed of {int(e['n'])} drivers behind the "
+                         f"{t['name']} traffic ({t.get('kind') or 'no kind'})")
+        out.append(w.figure(fig, f"fig07_08_envelope_{_safe(t['name'])}.png",
+                            "Figs. 7-8 counterpart (7: highway, 8: local): grey = min-max of all "
+                            "drivers (set-aside ones included), red = leader."))
+    return "".join(out)
+
+
+def _dcor(w: _Writer) -> str:
+    res = w.res
+    dc = table(res, "dcor")
+    if dc.empty:
+        return para("No distance-correlation table (too few drivers kept).")
+    alpha = float(res.scenario.get("analysis", {}).get("alpha", 0.05))
+    est = res.settings.get("dcor_estimator", "bias-corrected squared distance correlation")
+    out = [para(f"Note on the dcor column: ours is the {est}. The paper's Table 3 values are, we "
+                "believe, bias-corrected estimates of the squared distance correlation too (they "
+                "include negative entries, which the plain distance correlation of eq. (8) cannot "
+                f"give). p-values: {res.settings.get('p_value', 'permutation test')}; "
+                f"significance at p < {alpha:g}. The paper's "
+                "significance column is Section III.B's text (Table 3's blue cells).")]
+    rows, sentences = [], []
+    for label, traffic, v in res.scenario_labels():
+        sub = dc[dc["scenario"] == label]
+        if sub.empty:
+            continue
+        key = res.paper_keys[label]
+        pap = paper_value(res, "dcor", key)
+        psig = res.paper.get("significant", {}).get(key[0]) if key else None
+        for _, r in sub.iterrows():
+            p = r["parameter"]
+            rows.append([label, p, r["dcor"], r["p_value"], bool(r["p_value"] < alpha),
+                         pap.get(p) if pap else None, (p in psig) if psig is not None else None])
+        ours = dict(zip(sub["parameter"], sub["dcor"]))
+        pv = dict(zip(sub["parameter"], sub["p_value"]))
+        where = f" vs paper {PAPER_TRAFFIC[key[0]]} / {PAPER_VEHICLE[key[1]]}" if key else ""
+        sentences.append(f"{label}{where}: " + compare_dcor(ours, pv, alpha, pap, psig))
+    out.append(html_table(["scenario", "parameter", "ours dcor", "p-value", f"ours p < {alpha:g}",
+                           "paper r_xy (Table 3)", "paper significant"], rows))
+    out.append(bullets(sentences))
+    conv = table(res, "dcor_convergence")
+    for t in res.scenario["traffic"]:
+        panels = []
+        for v in res.scenario["vehicles"]:
+            sub = conv[conv["scenario"] == f"{t['name']}/{v}"] if not conv.empty else conv
+            if sub.empty:
+                continue
+            panels.append((f"{t['name']} / {v}", {p: (g["n"].to_numpy(), g["dcor"].to_numpy())
+                                                  for p, g in sub.groupby("parameter", sort=False)}))
+        if panels:
+            fig = F.dcor_convergence(panels, title=f"{w.name}: dcor against the number of drivers, "
+                                     f"{t['name']} traffic ({t.get('kind') or 'no kind'})")
+            out.append(w.figure(fig, f"fig10_11_dcor_convergence_{_safe(t['name'])}.png",
+                                "Figs. 10-11 counterpart (10: highway, 11: local): dcor of each "
+                                "parameter with trip fuel on the first n drivers."))
+    return "".join(out)
+
+
+def _quintic(w: _Writer) -> str:
+    res = w.res
+    qt = table(res, "quintic")
+    if qt.empty:
+        return para("No quintic table (too few drivers kept).")
+    panels, rows, sentences = [], [], []
+    for label, traffic, v in res.scenario_labels():
+        sub = qt[qt["scenario"] == label]
+        kept = w.kept(traffic, v)
+        q = sub.iloc[0] if not sub.empty else None
+        key = res.paper_keys[label]
+        panels.append({"title": label, "a_m_s2": kept["a_m_s2"].to_numpy(),
+                       "fuel_l": kept["fuel_l"].to_numpy(),
+                       "coefficients": None if q is None else [q[f"z{i}"] for i in range(1, 7)],
+                       "note": "" if q is None else f"R² = {q['r2']:.3f}\nspread {q['spread_pct']:.1f} %"})
+        if q is None:
+            continue
+        pap = paper_value(res, "quintic", key)
+        spread = paper_value(res, "spread_pct", key)
+        rows.append([label, q["n"], q["r2"], pap["r2"] if pap else None, q["rmse_l"],
+                     pap["rmse_l"] if pap else None, q["spread_pct"], spread, q["x_bottom"], q["x_peak"]]
+                    + [q[f"z{i}"] for i in range(1, 7)])
+        ext = res.paper.get("fuel_extremes", {}).get(key[0]) if key else None
+        sentences.append(f"{label}: " + compare_quintic(q, pap, spread, ext))
+    out = [w.figure(F.fuel_vs_acceleration(panels, title=f"{w.name}: trip fuel against maximum "
+                                           "acceleration (paper Fig. 12)",
+                                           ncols=len(res.scenario["vehicles"])),
+                    "fig12_fuel_vs_max_accel.png",
+                    "Fig. 12 counterpart: kept drivers and the least-squares quintic, eq. (10).")]
+    out.append(html_table(["scenario", "n", "ours R²", "paper R² (Table 4)", "ours RMSE [L]",
+                           "paper RMSE [L]", "ours spread [%]", "paper spread [%]",
+                           "a at lowest fuel [m/s²]", "a at peak fuel [m/s²]",
+                           "z1", "z2", "z3", "z4", "z5", "z6"], rows))
+    out.append(para("RMSE is sqrt(SSE / n). Spread = (peak − bottom) / bottom of the fitted curve "
+                    "over the sampled a; this is how we read the paper's 'variance of 29 % from "
+                    "bottom to peak'. Fuel in litres scales with trip length: our trips and the "
+                    "paper's are not the same length."))
+    out.append(bullets(sentences))
+    return "".join(out)
+
+
+def _gpr(w: _Writer) -> str:
+    res = w.res
+    gt, qt = table(res, "gpr"), table(res, "quintic")
+    if gt.empty:
+        return para("No GPR table (too few drivers kept).")
+    rows, sentences = [], []
+    for label, _, _ in res.scenario_labels():
+        sub = gt[gt["scenario"] == label]
+        if sub.empty:
+            continue
+        g = sub.iloc[0]
+        pap = paper_value(res, "gpr", res.paper_keys[label])
+        qs = qt[qt["scenario"] == label] if not qt.empty else qt
+        rows.append([label, g["features"], g["n"], g["r2"], pap["r2"] if pap else None, g["rmse_l"],
+                     pap["rmse_l"] if pap else None, g["fold_r2_min"], g["fold_r2_max"]])
+        sentences.append(f"{label}: " + compare_gpr(g, qs.iloc[0] if not qs.empty else None, pap))
+    first = gt.iloc[0]
+    out = [para(f"Gaussian process regression, Matérn 5/2 ({first['kernel']}), {first['basis']} "
+                f"basis, {first['folds']}-fold cross-validation; inputs: the parameters with p < "
+                "alpha in Table 3 (else a alone)."),
+           html_table(["scenario", "inputs", "n", "ours R²", "paper R² (Table 5)", "ours RMSE [L]",
+                       "paper RMSE [L]", "fold R² min", "fold R² max"], rows), bullets(sentences)]
+    return "".join(out)
+
+
+def _model_test(w: _Writer) -> str:
+    from ecosumo.analysis.kl import histogram_pmfs
+
+    res = w.res
+    tt = table(res, "test")
+    if res.test_drivers is None or tt.empty:
+        return para("No test population in this run (analysis.test_drivers = 0): Figs. 14-16 and "
+                    "the model test are not part of it.")
+    out = []
+    td = res.test_drivers
+    one = td[(td["traffic"] == td["traffic"].iloc[0]) & (td["vehicle"] == td["vehicle"].iloc[0])]
+    ranges = {p: tuple(res.scenario["ranges"][p]) for p in PARAMETERS}
+    fig = F.population_parameters({p: one[p].to_numpy() for p in PARAMETERS}, ranges,
+                                  TEST_RELATIVE_SD, title=f"{w.name}: test-driver parameters "
+                                  f"(eq. 22, {len(one)} drivers)")
+    out.append(w.figure(fig, "fig14_test_parameters.png",
+                        "Fig. 14 counterpart: the test population, drawn from N(mid, (0.1 mid)²)."))
+    cv_path = res.out_dir / "analysis" / "gpr_cv_predictions.parquet"
+    te_path = res.out_dir / "analysis" / "test_predictions.parquet"
+    cv = pd.read_parquet(cv_path) if cv_path.exists() else pd.DataFrame(columns=["scenario"])
+    te = pd.read_parquet(te_path) if te_path.exists() else pd.DataFrame(columns=["scenario"])
+    p15, p16, rows, sentences = [], [], [], []
+    for label, _, _ in res.scenario_labels():
+        row = tt[tt["scenario"] == label]
+        c, t = cv[cv["scenario"] == label], te[te["scenario"] == label]
+        if row.empty or t.empty:
+            continue
+        r = row.iloc[0]
+        pap = paper_value(res, "test", res.paper_keys[label])
+        note = f"test RMSE = {r['rmse_l']:.4f} L" + (f"\npaper: {pap['rmse_l']} L" if pap else "")
+        p15.append({"title": label, "note": note,
+                    "cv": (c["observed_l"], c["predicted_l"]) if not c.empty else None,
+                    "test": (t["observed_l"], t["predicted_l"])})
+        bins = int(r["kl_bins"]) if "kl_bins" in r and pd.notna(r["kl_bins"]) else \
+            res.scenario.get("analysis", {}).get("kl_bins", 30)
+        edges, p, q = histogram_pmfs(t["observed_l"].to_numpy(), t["predicted_l"].to_numpy(), bins=bins)
+        p16.append({"title": label, "edges": edges, "p": p, "q": q,
+                    "note": f"KL(P‖Q) = {r['kl']:.4f} nats" + (f"\npaper: {pap['kl']}" if pap else "")})
+        rows.append([label, r["features"], r["n"], r["set_aside"], r["r2"], r["rmse_l"],
+                     pap["rmse_l"] if pap else None, r["kl"], pap["kl"] if pap else None])
+        if pap:
+            sentences.append(
+                f"{label} (the paper's example, passenger car in local traffic): test RMSE ours "
+                f"{r['rmse_l']:.4g} L vs paper {pap['rmse_l']} L (×{r['rmse_l'] / pap['rmse_l']:.2f}); "
+                f"KL ours {r['kl']:.4f} vs paper {pap['kl']} ({_relation(r['kl'], pap['kl'])}). Ours "
+                f"bins both samples on {bins} equal bins over their pooled range with a 0.5 "
+                "pseudo-count per bin; the paper does not give its binning, so KL values are only "
+                "roughly comparable.")
+        else:
+            sentences.append(f"{label}: test RMSE {r['rmse_l']:.4g} L, KL {r['kl']:.4f}; the paper "
+                             "reports its model test only for the passenger car in local traffic.")
+    ncols = len(res.scenario["vehicles"])
+    out.append(w.figure(F.predicted_vs_observed(p15, title=f"{w.name}: GPR prediction against "
+                                                "simulation (paper Fig. 15)", ncols=ncols),
+                        "fig15_gpr_predicted_vs_observed.png",
+                        "Fig. 15 counterpart: grey = cross-validated training drivers, red = test "
+                        "drivers predicted by the GPR trained on all training drivers."))
+    out.append(w.figure(F.predicted_distributions(p16, title=f"{w.name}: true and predicted fuel "
+                                                  "distributions (paper Fig. 16)", ncols=ncols),
+                        "fig16_test_distributions.png",
+                        "Fig. 16 counterpart: the binned P (simulated) and Q (predicted) of eq. (23), "
+                        "on the same bins as the KL divergence."))
+    out.append(html_table(["scenario", "inputs", "test drivers", "set aside", "R²", "ours RMSE [L]",
+                           "paper RMSE [L]", "ours KL [nats]", "paper KL"], rows))
+    out.append(bullets(sentences))
+    return "".join(out)
+
+
+def _headline(w: _Writer) -> str:
+    """The paper's headline numbers (spreads, test RMSE, KL) beside ours."""
+    res = w.res
+    qt, tt = table(res, "quintic"), table(res, "test")
+    rows = []
+    for label, _, _ in res.scenario_labels():
+        key = res.paper_keys[label]
+        q = qt[qt["scenario"] == label] if not qt.empty else qt
+        if not q.empty:
+            spread = paper_value(res, "spread_pct", key)
+            ours = float(q.iloc[0]["spread_pct"])
+            rows.append(["fuel spread over a, bottom to peak [%]", label, ours, spread,
+                         NO_PAPER if spread is None else f"ours {_relation(ours, spread)} "
+                         f"by {abs(ours - spread):.1f} points"])
+        t = tt[tt["scenario"] == label] if not tt.empty else tt
+        pap = paper_value(res, "test", key)
+        if not t.empty and pap:
+            r = t.iloc[0]
+            rows.append(["model test RMSE [L]", label, r["rmse_l"], pap["rmse_l"],
+                         f"ours ×{r['rmse_l'] / pap['rmse_l']:.2f}"])
+            rows.append(["model test KL divergence [nats]", label, r["kl"], pap["kl"],
+                         f"ours {_relation(r['kl'], pap['kl'])} (binning differs, see below)"])
+    out = [para("The abstract's spreads (29 % for the truck, 15 % for the car, local traffic; the "
+                "text gives 14 % for the car, and 23 % / 15 % on the highway) and the model test "
+                "(RMSE 0.0043 L, KL 0.0823, passenger car in local traffic) beside ours.")]
+    out.append(html_table(["quantity", "scenario", "ours", "paper", "difference"], rows) if rows
+               else para("No scenario of this run has a paper counterpart."))
+    summary = table(res, "summary")
+    if not summary.empty:
+        out.append("<h3>Fuel per scenario (tables/summary.csv)</h3>" + frame_table(summary, [
+            "scenario", "kind", "drivers", "mean_fuel_l", "min_fuel_l", "max_fuel_l",
+            "mean_distance_m", "mean_l_per_100km"]))
+    return "".join(out)
+
+
+def _emissions(w: _Writer) -> str:
+    res = w.res
+    et = table(res, "emissions")
+    if et.empty:
+        return para("No SUMO emission-model comparison in this run (emissions.compare = false, or "
+                    "too few drivers kept).")
+    labels = [lab for lab, _, _ in res.scenario_labels() if (et["scenario"] == lab).any()]
+    models = list(dict.fromkeys(et["model"]))
+    means = np.full((len(labels), len(models) + 1), np.nan)
+    panels, sentences = [], []
+    for i, (label, traffic, v) in enumerate(x for x in res.scenario_labels() if x[0] in labels):
+        sub = et[et["scenario"] == label]
+        means[i, 0] = sub["paper_mean_fuel_l"].iloc[0]
+        for _, r in sub.iterrows():
+            means[i, 1 + models.index(r["model"])] = r["mean_fuel_l"]
+        kept = w.kept(traffic, v)
+        panels.append({"title": label, "paper_l": kept["fuel_l"].to_numpy(),
+                       "models": {f"{r['model']} (ρ = {r['spearman_rho']:.2f})":
+                                  kept[f"fuel_l_{r['model']}"].to_numpy() for _, r in sub.iterrows()
+                                  if f"fuel_l_{r['model']}" in kept}})
+        sentences.append(
+            f"{label}: mean fuel of the SUMO models / paper model {sub['ratio_to_paper_model'].min():.2f}"
+            f"–{sub['ratio_to_paper_model'].max():.2f}; Spearman ρ per driver "
+            f"{sub['spearman_rho'].min():.2f} to {sub['spearman_rho'].max():.2f}; dominant parameter "
+            f"agrees for {int(sub['same_dominant'].sum())} of {len(sub)} models, full dcor ranking "
+            f"for {int(sub['same_ranking'].sum())} of {len(sub)}.")
+    out = [para("SUMO's own fuel models run on the same trajectories (classes per vehicle from "
+                "data/vehicles.toml or the scenario). ρ is Spearman's rank correlation of trip fuel "
+                "per driver between the paper's model and the SUMO model; the rankings order the "
+                "four parameters by dcor with each model's fuel."),
+           frame_table(et, ["scenario", "model", "mean_fuel_l", "paper_mean_fuel_l",
+                            "ratio_to_paper_model", "spearman_rho", "dcor_ranking",
+                            "paper_model_ranking", "same_dominant", "same_ranking"]),
+           bullets(sentences)]
+    fig = F.emission_means(labels, ["paper model, eq. (5)"] + models, means,
+                           title=f"{w.name}: mean trip fuel by fuel model")
+    out.append(w.figure(fig, "emissions_mean_fuel.png", "Mean trip fuel of the kept drivers under "
+                        "each fuel model (no paper counterpart)."))
+    fig = F.emission_scatter(panels, title=f"{w.name}: trip fuel per driver, SUMO models against "
+                             "the paper's", ncols=len(res.scenario["vehicles"]))
+    out.append(w.figure(fig, "emissions_per_driver.png", "Per driver: each SUMO model's trip fuel "
+                        "against the paper model's, each as the deviation from its own mean over "
+                        "the drivers (no paper counterpart)."))
+    return "".join(out)
+
+
+def a_group_fuel(a: np.ndarray, fuel: np.ndarray, groups: int = A_GROUPS) -> dict:
+    """Drivers sorted by a and split into ``groups`` equal groups: the lowest- and highest-fuel group.
+
+    Returns
+    -------
+    dict
+        ``best_a`` / ``worst_a`` ((min, max) of a in the group [m/s^2]), ``best_l`` / ``worst_l``
+        (mean trip fuel of the group [L]), ``groups`` (number used).
+    """
+    order = np.argsort(a)
+    parts = np.array_split(order, max(1, min(groups, a.size)))
+    means = np.array([fuel[p].mean() for p in parts])
+    b, wst = int(np.argmin(means)), int(np.argmax(means))
+    return {"best_a": (a[parts[b]].min(), a[parts[b]].max()), "best_l": means[b],
+            "worst_a": (a[parts[wst]].min(), a[parts[wst]].max()), "worst_l": means[wst],
+            "groups": len(parts)}
+
+
+def _routes(w: _Writer) -> str:
+    res = w.res
+    rows, per_vehicle, sentences = [], {v: [] for v in res.scenario["vehicles"]}, []
+    stats: dict[tuple[str, str], list] = {}
+    for label, traffic, v in res.scenario_labels():
+        kept = w.kept(traffic, v)
+        if len(kept) < 2:
+            continue
+        fuel, a = kept["fuel_l"].to_numpy(), kept["a_m_s2"].to_numpy()
+        l100 = fuel / kept["distance_m"].to_numpy() * 1e5
+        per_vehicle[v].append((traffic, fuel, l100))
+        g = a_group_fuel(a, fuel)
+        kind = kept["kind"].iloc[0] or "no kind"
+        rows.append([traffic, kind, v, len(kept), float(kept["leader_distance_m"].iloc[0]) / 1000,
+                     fuel.mean(), l100.mean(), f"{g['best_a'][0]:.2f}–{g['best_a'][1]:.2f}",
+                     g["best_l"], f"{g['worst_a'][0]:.2f}–{g['worst_a'][1]:.2f}", g["worst_l"],
+                     (g["worst_l"] - g["best_l"]) / g["best_l"] * 100])
+        stats.setdefault((kind, v), []).append((traffic, fuel.mean(), (fuel.max() - fuel.min()) / fuel.min() * 100))
+    out = [para(f"Per traffic and vehicle: the kept drivers split by maximum acceleration a into "
+                f"{A_GROUPS} equal groups (deciles; fewer with fewer drivers); 'best' and 'worst' "
+                "are the a-groups with the lowest and highest mean trip fuel.")]
+    out.append(html_table(["traffic", "kind", "vehicle", "drivers", "leader distance [km]",
+                           "mean fuel [L]", "mean [L/100 km]", "best a-group [m/s²]",
+                           "its mean fuel [L]", "worst a-group [m/s²]", "its mean fuel [L]",
+                           "worst over best [%]"], rows))
+    for (kind, v), items in stats.items():
+        if len(items) < 2:
+            continue
+        m = [x[1] for x in items]
+        lo, hi = items[int(np.argmin(m))], items[int(np.argmax(m))]
+        sentences.append(f"{kind}, {v}: the mean trip fuel of the {len(items)} trips ranges from "
+                         f"{lo[1]:.3f} L ({lo[0]}) to {hi[1]:.3f} L ({hi[0]}), "
+                         f"{(hi[1] - lo[1]) / lo[1] * 100:.1f} % apart; within one trip the drivers "
+                         f"differ by {np.median([x[2] for x in items]):.1f} % (median over trips, "
+                         "max over min).")
+    out.append(bullets(sentences))
+    vehicles = [v for v in res.scenario["vehicles"] if per_vehicle[v]]
+    if vehicles:
+        fig = F.route_fuel(vehicles, per_vehicle, title=f"{w.name}: trip fuel per traffic, spread "
+                           "across drivers")
+        out.append(w.figure(fig, "routes_fuel.png", "Route level: box = quartiles of the kept "
+                            "drivers, whiskers 1.5 IQR (no paper counterpart)."))
+    return "".join(out)
+
+
+SECTIONS = (
+    ("run", "Run", _header),
+    ("headline", "The paper's headline numbers and ours", _headline),
+    ("traffic", "Traffic (Figs. 4-6)", _traffic_figures),
+    ("requirement", "Equal travel time and distance, collisions (Fig. 9)", _requirement),
+    ("envelopes", "Speed of all drivers (Figs. 7-8)", _envelopes),
+    ("dcor", "Distance correlation (Table 3, Figs. 10-11)", _dcor),
+    ("quintic", "Fuel against maximum acceleration (Fig. 12, Table 4)", _quintic),
+    ("gpr", "GPR cross-validation (Table 5)", _gpr),
+    ("test", "Model test (Figs. 14-16)", _model_test),
+    ("emissions", "SUMO's emission models", _emissions),
+    ("routes", "Which route, which behaviour", _routes),
+)
+
+CSS = """body{font-family:sans-serif;max-width:1200px;margin:auto;padding:1em;line-height:1.4}
+table{border-collapse:collapse;margin:0.5em 0;font-size:0.85em}
+td,th{border:1px solid #bbb;padding:2px 6px;text-align:right}th{background:#eee}
+td:first-child,th:first-child{text-align:left}img{max-width:100%}
+figure{margin:1em 0}figcaption{font-size:0.9em;color:#444}pre{background:#f4f4f4;padding:0.5em;
+white-space:pre-wrap}"""
+
+
+def write_report(out_dir: Path) -> Path:
+    """Write ``out_dir/figures/*.png`` and ``out_dir/report.html`` from a results folder.
+
+    Parameters
+    ----------
+    out_dir : path
+        A results folder of :func:`ecosumo.study.run_study`.
+
+    Returns
+    -------
+    Path
+        ``out_dir/report.html``.
+    """
+    res = load_results(out_dir)
+    w = _Writer(res)
+    body = []
+    for anchor, title, section in SECTIONS:
+        body.append(f'<h2 id="{anchor}">{html.escape(title)}</h2>{section(w)}')
+    toc = "".join(f'<li><a href="#{a}">{html.escape(t)}</a></li>' for a, t, _ in SECTIONS)
+    name = html.escape(str(res.scenario.get("name", "")))
+    page = (f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>ecosumo: {name}'
+            f"</title><style>{CSS}</style></head><body><h1>ecosumo report: {name}</h1>"
+            "<p>Reproduction and extension of Ma &amp; Wang, 'Personalized Driving Behaviors and "
+            "Fuel Economy over Realistic Commute Traffic'. Paper numbers from "
+            f"data/paper_results.toml.</p><ul>{toc}</ul>{''.join(body)}</body></html>\n")
+    path = res.out_dir / "report.html"
+    tmp = path.with_suffix(".html.tmp")
+    tmp.write_text(page, encoding="utf-8")
+    tmp.replace(path)
+    return path

@@ -1,0 +1,170 @@
+"""The HTML report on real (small) results folders: every figure, the paper columns, no NaN."""
+
+import dataclasses
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from ecosumo.analysis.kl import kl_divergence
+from ecosumo.errors import InputError
+from ecosumo.report import (NO_PAPER, a_group_fuel, compare_dcor, fmt, load_paper_results,
+                            paper_key, write_report)
+from ecosumo.scenario import load_scenario
+from ecosumo.study import run_study
+
+ROOT = Path(__file__).resolve().parent.parent
+ENGINE = "fast" if (ROOT / "ecosumo" / "engines" / "fast.py").exists() else "sumo"
+
+QUICK_FIGURES = [
+    "fig04_speed_time_week.png", "fig05_speed_distance_week.png", "fig06_traffic_speeds.png",
+    "fig07_08_envelope_local.png", "fig07_08_envelope_highway.png", "fig09_trip_distances.png",
+    "fig10_11_dcor_convergence_local.png", "fig10_11_dcor_convergence_highway.png",
+    "fig12_fuel_vs_max_accel.png", "fig14_test_parameters.png",
+    "fig15_gpr_predicted_vs_observed.png", "fig16_test_distributions.png",
+    "emissions_mean_fuel.png", "emissions_per_driver.png", "routes_fuel.png",
+]
+PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+
+
+def _text(page: str) -> str:
+    """The visible text of the page (tags and the style sheet removed)."""
+    page = re.sub(r"<style>.*?</style>", "", page, flags=re.S)
+    return re.sub(r"<[^>]+>", " ", page)
+
+
+@pytest.fixture(scope="module")
+def quick_dir(tmp_path_factory):
+    """scenarios/quick.toml with 20 training and 20 test drivers (SUMO emission models on)."""
+    sc = load_scenario(ROOT / "scenarios" / "quick.toml")
+    sc = sc.with_overrides(drivers=20, engine=ENGINE, batch_size=20,
+                           analysis=dataclasses.replace(sc.analysis, test_drivers=20,
+                                                        dcor_resamples=49))
+    out = tmp_path_factory.mktemp("quick") / "run"
+    run_study(sc, out, workers=1, progress=False, report=False)
+    return out
+
+
+@pytest.fixture(scope="module")
+def quick_report(quick_dir):
+    path = write_report(quick_dir)
+    return path, path.read_text(encoding="utf-8")
+
+
+def test_every_figure_is_written_and_shown(quick_report, quick_dir):
+    path, page = quick_report
+    assert path == quick_dir / "report.html"
+    shown = re.findall(r'<img src="([^"]+)"', page)
+    for name in QUICK_FIGURES:
+        assert f"figures/{name}" in shown, name
+    for src in shown:
+        png = quick_dir / src
+        assert png.read_bytes()[:8] == PNG_MAGIC, src
+        assert png.stat().st_size > 10_000, f"{src} looks empty"  # a real plot is tens of kB
+
+
+def test_paper_columns_and_generated_sentences(quick_report, quick_dir):
+    _, page = quick_report
+    text = _text(page)
+    paper = load_paper_results()
+    for head in ("paper r_xy (Table 3)", "paper R² (Table 4)", "paper R² (Table 5)",
+                 "paper RMSE [L]", "paper KL", "paper spread [%]"):
+        assert head in text
+    # the paper's own numbers are printed beside ours (Table 3 local car, the model test)
+    assert fmt(paper["dcor"]["local"]["car"]["a_m_s2"]) in text
+    assert fmt(paper["test"]["local"]["car"]["rmse_l"]) in text
+    assert fmt(paper["test"]["local"]["car"]["kl"]) in text
+    assert len(re.findall(r"Dominant parameter (agrees|disagrees)", text)) == 4  # 2 traffic x 2 vehicles
+    assert "u_distance_correlation_sqr" in text
+    # our numbers are the tables' numbers
+    dc = pd.read_csv(quick_dir / "tables" / "dcor.csv")
+    row = dc[(dc["scenario"] == "local/accord_table2") & (dc["parameter"] == "a_m_s2")].iloc[0]
+    assert fmt(row["dcor"]) in text
+    test = pd.read_csv(quick_dir / "tables" / "test.csv")
+    assert fmt(test.iloc[0]["kl"]) in text
+    assert "ecosumo run " in text and "--drivers 20" in text and "--test-drivers 20" in text
+
+
+def test_no_nan_printed(quick_report):
+    _, page = quick_report
+    assert not re.search(r"\b(nan|NaN|inf)\b", _text(page))
+
+
+def test_fig16_uses_the_analysis_binning(quick_dir):
+    """The KL of the table is recomputed from the predictions with the binning Fig. 16 draws."""
+    test = pd.read_csv(quick_dir / "tables" / "test.csv")
+    pred = pd.read_parquet(quick_dir / "analysis" / "test_predictions.parquet")
+    for _, r in test.iterrows():
+        sub = pred[pred["scenario"] == r["scenario"]]
+        kl = kl_divergence(sub["observed_l"], sub["predicted_l"], bins=int(r["kl_bins"]))
+        assert kl == pytest.approx(r["kl"], rel=1e-12)  # same numbers, same bins: round-off only
+
+
+@pytest.fixture(scope="module")
+def week_dir(tmp_path_factory):
+    """A week-type study: three commute trips (one without a kind), no test set, no SUMO models."""
+    sc = load_scenario(ROOT / "scenarios" / "week.toml")
+    traffic = sc.traffic[:2] + (dataclasses.replace(sc.traffic[2], kind=""),)
+    sc = sc.with_overrides(drivers=12, engine=ENGINE, batch_size=12, traffic=traffic,
+                           compare_emissions=False,
+                           analysis=dataclasses.replace(sc.analysis, dcor_resamples=49))
+    out = tmp_path_factory.mktemp("week") / "run"
+    run_study(sc, out, workers=1, progress=False, report=False)
+    return out
+
+
+def test_week_type_study_renders(week_dir):
+    page = write_report(week_dir).read_text(encoding="utf-8")
+    text = _text(page)
+    shown = set(re.findall(r'<img src="figures/([^"]+)"', page))
+    assert {"routes_fuel.png", "fig12_fuel_vs_max_accel.png", "fig04_speed_time_week.png"} <= shown
+    assert len([s for s in shown if s.startswith("fig07_08_envelope_")]) == 3
+    assert not any(s.startswith(("fig14", "fig15", "fig16", "emissions_")) for s in shown)
+    assert "No test population" in text and "No SUMO emission-model comparison" in text
+    assert "Which route, which behaviour" in text and "best a-group" in text
+    assert NO_PAPER in text  # the traffic without a kind has no paper column
+    assert not re.search(r"\b(nan|NaN|inf)\b", text)
+
+
+def test_not_a_results_folder(tmp_path):
+    with pytest.raises(InputError, match="manifest.json"):
+        write_report(tmp_path)
+
+
+def test_paper_key():
+    assert paper_key("local", "passenger_car") == ("local", "car")
+    assert paper_key("Highway", "light_duty_truck") == ("highway", "truck")
+    assert paper_key("", "passenger_car") is None
+    assert paper_key("urban", "passenger_car") is None
+    assert paper_key("local", "bus") is None
+
+
+def test_compare_dcor_on_the_papers_own_numbers():
+    paper = load_paper_results()
+    ours = paper["dcor"]["local"]["car"]
+    p_values = {p: (0.001 if p in paper["significant"]["local"] else 0.5) for p in ours}
+    s = compare_dcor(ours, p_values, 0.05, ours, paper["significant"]["local"])
+    assert "Dominant parameter agrees" in s and "full order agrees" in s
+    assert "significant set agrees" in s and "holds in ours" in s
+    swapped = dict(ours, a_m_s2=0.001, T_s=0.5)
+    s = compare_dcor(swapped, p_values, 0.05, ours, paper["significant"]["local"])
+    assert "Dominant parameter disagrees" in s and "full order differs" in s
+    assert NO_PAPER in compare_dcor(ours, p_values, 0.05, None, None)
+
+
+def test_a_group_fuel_finds_the_cheapest_and_dearest_acceleration():
+    a = np.linspace(0.2, 2.0, 100)
+    fuel = 1.0 + (a - 0.65) ** 2  # cheapest near a = 0.65, dearest at a = 2
+    g = a_group_fuel(a, fuel)
+    assert g["groups"] == 10
+    assert g["best_a"][0] <= 0.65 <= g["best_a"][1]
+    assert g["worst_a"][1] == pytest.approx(2.0)
+    assert g["best_l"] < g["worst_l"]
+
+
+def test_fmt_never_prints_nan():
+    assert fmt(float("nan")) == "—" and fmt(None) == "—" and fmt(math.inf) == "—"
+    assert fmt(13960.3) == "13960" and fmt(-0.0008) == "−0.0008" and fmt(True) == "yes"
