@@ -6,10 +6,11 @@
 Drivers are drawn uniformly from the paper's Table 1 ranges (a 0.2-2 m/s^2, b 1-3 m/s^2,
 T 0.8-2 s, s0 1-3 m) with a fixed seed. Reported: wall time of one ``simulate`` call (network
 building and the fast kernel's compilation excluded, both reported separately), and ns per
-driver-step = wall / (N * steps). ``fast/reduce`` is :func:`ecosumo.engines.fast.simulate_reduce`
+driver-step = wall / (N * steps); the fast engine's time is the best of ``--repeat`` calls,
+SUMO's a single call. ``fast/reduce`` is :func:`ecosumo.engines.fast.simulate_reduce`
 without a reducer (no [N, K] arrays); ``fast`` is :func:`ecosumo.engines.fast.simulate`, run only
 while its four [N, K] arrays stay below ``--max-array-gb``. SUMO runs are skipped above
-``--sumo-max`` drivers (10,000 pairs take ~7 min at 0.1 s on this machine).
+``--sumo-max`` drivers (10,000 pairs would take several minutes at 0.1 s here).
 """
 
 from __future__ import annotations
@@ -42,6 +43,17 @@ def table1_drivers(n: int, seed: int = 0) -> Drivers:
                    rng.uniform(1.0, 3.0, n), np.arange(n))
 
 
+def best_of(repeat: int, fn, *args):
+    """Result and shortest wall time [s] of ``repeat`` calls (the first call also pays the
+    first touch of fresh memory, which is slow in this VM: ~20 ns per 8-byte value)."""
+    best = np.inf
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        out = fn(*args)
+        best = min(best, time.perf_counter() - t0)
+    return out, best
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--sizes", type=int, nargs="+", default=[100, 1000, 10000])
@@ -49,6 +61,7 @@ def main() -> None:
     p.add_argument("--trace", type=Path, default=ROOT / "data" / "cycles" / "udds.csv")
     p.add_argument("--step", type=float, default=0.1)
     p.add_argument("--max-array-gb", type=float, default=2.0)
+    p.add_argument("--repeat", type=int, default=2, help="fast engine: best of this many calls")
     args = p.parse_args()
 
     config = EngineConfig(step_s=args.step)
@@ -62,14 +75,11 @@ def main() -> None:
             drivers = table1_drivers(n)
             steps = None
             res = {}
-            t0 = time.perf_counter()
-            summary = fast.simulate_reduce(trace, drivers, config)
-            res["fast/reduce"] = time.perf_counter() - t0
+            summary, res["fast/reduce"] = best_of(args.repeat, fast.simulate_reduce, trace,
+                                                  drivers, config)
             steps = summary.n_steps - 1
             if 4 * n * summary.n_steps * 8 / 1e9 <= args.max_array_gb:
-                t0 = time.perf_counter()
-                fast.simulate(trace, drivers, config)
-                res["fast"] = time.perf_counter() - t0
+                _, res["fast"] = best_of(args.repeat, fast.simulate, trace, drivers, config)
             if n <= args.sumo_max:
                 t0 = time.perf_counter()
                 network = build_corridor_network(trace, n, start_offset_m=LEADER_DEPART_POS_M,
@@ -95,11 +105,9 @@ def main() -> None:
                 return f"{'skipped':>{w}} {'-':>11}"
             return f"{res[key]:>{w}.2f} {res[key] / ds * 1e9:>11.1f}"
 
-        best_fast = res.get("fast", res["fast/reduce"])
         ratio = f"{res['sumo'] / res['fast/reduce']:>9.0f}" if "sumo" in res else f"{'-':>9}"
         print(f"{n:>6} {steps:>6} | {cell('sumo', 8)} | {cell('fast', 7)} | "
               f"{cell('fast/reduce', 8)} | {ratio}")
-        del best_fast
     print("sumo/fast: SUMO wall time over fast/reduce wall time in this run; network building "
           "(netconvert) excluded: " + ", ".join(f"N={n}: {r['net']:.1f} s" for n, _, r in rows
                                                 if "net" in r))

@@ -18,7 +18,8 @@ are bit for bit SUMO's; see ``ecosumo.engines.fast`` for what was verified):
   ``leaderBack - pos < -NUMERICAL_EPS``; SUMO reports it once, in the step it begins.
 
 Compilation is cached on disk (``cache=True``); the first call in a fresh environment compiles
-for about 2-4 s, later processes load the cache in well under a second.
+for about 2 s, later processes load the cache in about 0.3 s. Every kernel uses numba's numpy
+error model (IEEE division, no ZeroDivisionError checks), which also lets loops vectorise.
 """
 
 from __future__ import annotations
@@ -33,13 +34,18 @@ from numba.extending import intrinsic
 #: SUMO's NUMERICAL_EPS (src/utils/common/StdDefs.h) [m or m/s].
 NUMERICAL_EPS = 0.001
 #: Drivers advanced together through a time chunk (their state stays in L1 cache).
-DRIVER_BLOCK = 64
+DRIVER_BLOCK = 32
+#: x**4 is taken from the error-free product when the exact value lies within this many ulp
+#: of its rounding (see :func:`pow_exact`): 0.485 for x >= 1e-3, 0.455 below.
+POW_MARGIN_ULP = 0.485
+POW_MARGIN_SMALL_ULP = 0.455
+POW_MARGIN_SMALL_X = 1e-3
 _MANTISSA = (1 << 52) - 1
 
 
 @intrinsic
 def _fma(typingctx, x, y, z):
-    """x*y + z with one rounding (llvm.fma)."""
+    """x*y + z with one rounding (llvm.fma: an FMA instruction, or libm's fma without one)."""
     sig = types.float64(types.float64, types.float64, types.float64)
 
     def codegen(context, builder, signature, args):
@@ -70,16 +76,19 @@ def _bits_float(typingctx, n):
     return sig, codegen
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def pow_exact(x, delta):
     """``pow(x, delta)`` bit for bit as the C library computes it (SUMO calls libm's pow).
 
     For delta = 4 and x >= 1e-70 it first forms x**4 with error-free products (FMA) to about
-    2^-104 relative error and rounds it once. When that exact value lies within 0.45 ulp of the
-    rounded result, the rounded result is the correctly rounded x**4 and, since glibc documents
-    pow's worst-case error as 0.52 ulp, the only double pow can return; otherwise (about one
-    argument in ten, and at powers of two) it calls pow. Plain ``(x*x)*(x*x)`` differs from pow
-    in about half of all arguments. Other deltas always call pow (about 24 ns per call here).
+    2^-104 relative error and rounds it once, r. If the exact x**4 lies within m ulp of r, r is
+    the correctly rounded value and pow cannot return anything else as long as its error stays
+    below 1 - m ulp. glibc's pow (sysdeps/ieee754/dbl-64/e_pow.c) bounds its error by the exp
+    step's 0.511 ulp plus log's relative error 1.5*2^-68 amplified by |4 ln x| (2^53 ulp per unit
+    relative error): 0.5123 ulp for x >= 1e-3, 0.541 ulp for x >= 1e-70. Hence m = 0.485 and
+    0.455. Otherwise (about 3-9 % of arguments, and powers of two) it calls pow. Plain
+    ``(x*x)*(x*x)`` differs from pow in about half of all arguments. Other deltas always call
+    pow (about 24 ns per call here).
     """
     if delta != 4.0 or not x >= 1e-70:
         return math.pow(x, delta)
@@ -92,12 +101,13 @@ def pow_exact(x, delta):
     residual = (q - r) + t       # x**4 - r
     bits = _float_bits(r)
     ulp = _bits_float((bits & ~_MANTISSA) - (52 << 52))
-    if (bits & _MANTISSA) == 0 or abs(residual) > 0.45 * ulp:
+    margin = POW_MARGIN_ULP if x >= POW_MARGIN_SMALL_X else POW_MARGIN_SMALL_ULP
+    if (bits & _MANTISSA) == 0 or abs(residual) > margin * ulp:
         return math.pow(x, delta)
     return r
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def idm_speed(gap_m, speed_m_s, leader_speed_m_s, desired_speed_m_s, a, tau, min_gap,
               two_sqrt_ab, delta, dt, iters, respect_min_gap):
     """SUMO's ``MSCFModel_IDM::_v``: the IDM speed after one step, with sub-steps.
@@ -121,7 +131,7 @@ def idm_speed(gap_m, speed_m_s, leader_speed_m_s, desired_speed_m_s, a, tau, min
     return max(0.0, new)
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def arrival_free_speed(speed, dist_to_arrival, lane_max, a, tau, two_sqrt_ab, delta, dt, iters):
     """SUMO's ``MSCFModel_IDM::freeSpeed`` towards the route end (arrival speed = lane max)."""
     sec_gap = max(0.0, lane_max * tau + lane_max * lane_max / two_sqrt_ab)
@@ -136,7 +146,7 @@ def arrival_free_speed(speed, dist_to_arrival, lane_max, a, tau, two_sqrt_ab, de
     return max(NUMERICAL_EPS, v)
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def leader_lane_motion(schedule_m_s, depart_pos_m, dt):
     """The leader's speed and lane position per row as SUMO moves it (speedMode 0, Euler)."""
     k_rows = schedule_m_s.size
@@ -154,8 +164,29 @@ def leader_lane_motion(schedule_m_s, depart_pos_m, dt):
     return speed, pos
 
 
-@njit(cache=True, nogil=True)
-def advance(a, b, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, free_gap_guard,
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def pow4_fast(x):
+    """x**4 as pow gives it, and whether that could not be certified (then call pow).
+
+    Branch-free, for the vectorised sweep: the value of :func:`pow_exact` when the flag is 0.
+    """
+    p = x * x
+    e1 = _fma(x, x, -p)
+    q = p * p
+    e2 = _fma(p, p, -q)
+    t = e2 + 2.0 * p * e1
+    r = q + t
+    residual = (q - r) + t
+    bits = _float_bits(r)
+    ulp = _bits_float((bits & ~_MANTISSA) - (52 << 52))
+    margin = POW_MARGIN_ULP if x >= POW_MARGIN_SMALL_X else POW_MARGIN_SMALL_ULP
+    uncertain = ((bits & _MANTISSA) == 0) | (abs(residual) > margin * ulp) | (x < 1e-70)
+    zero = x == 0.0
+    return (0.0 if zero else r), (uncertain & ~zero)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def advance(a, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, free_gap_guard,
             max_speed, lane_max, lane_end, delta, dt, iters, leader_speed, leader_back,
             k_begin, k_end, speed, pos, colliding, collisions, out_speed, out_pos, pos_offset,
             col0):
@@ -163,7 +194,8 @@ def advance(a, b, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, fre
 
     Parameters (SI units; per-driver arrays [N])
     --------------------------------------------
-    a, b, tau, min_gap : IDM accel, decel, headway, minimum gap.
+    a, tau, min_gap : IDM accel, headway, minimum gap (decel enters via two_sqrt_ab and
+        comfort_decel).
     two_sqrt_ab : ``2*sqrt(a*b)`` as SUMO stores it.
     comfort_decel : ``max(b, min(emergency_decel, 1.5))`` (IDM's minNextSpeed).
     emergency_decel : emergencyDecel.
@@ -177,52 +209,143 @@ def advance(a, b, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, fre
     collisions : [N] int64, collision onsets so far; incremented in place.
     out_speed, out_pos : [N, >= col0 + k_end - k_begin] (or [N, 0] to keep nothing): row k
         goes to column ``k - k_begin + col0``; positions are written minus ``pos_offset``.
+
+    Each step sweeps a block of drivers in branch-free loops the compiler vectorises (IDM
+    sub-steps with :func:`pow4_fast`); drivers whose pow could not be certified, or for whom
+    the arrival bound might bind, are then recomputed exactly (:func:`idm_speed` with
+    :func:`pow_exact`, :func:`arrival_free_speed`).
     """
     n = a.size
     keep = out_speed.shape[1] > 0
     eps_speed = 0.1 * NUMERICAL_EPS * dt
-    stable_free = True
+    desired = max(NUMERICAL_EPS, lane_max)
+    # x / iters == x * (1 / iters) exactly when iters is a power of two (1, 2, 4, ...).
+    inv_iters = 1.0 / iters
+    pow2_iters = (iters & (iters - 1)) == 0
+    always_exact = delta != 4.0
     for i in range(n):
         # The arrival bound's speed map is monotone only for moderate a*dt/iters.
         if not a[i] * dt / iters * 4.0 / lane_max < 0.5:
-            stable_free = False
+            always_exact = True
+    new = np.empty(DRIVER_BLOCK)
+    gap = np.empty(DRIVER_BLOCK)
+    uncertain = np.zeros(DRIVER_BLOCK, dtype=np.bool_)
+    free_check = np.zeros(DRIVER_BLOCK, dtype=np.bool_)
     for i0 in range(0, n, DRIVER_BLOCK):
-        i1 = min(i0 + DRIVER_BLOCK, n)
+        m = min(DRIVER_BLOCK, n - i0)
         for k in range(k_begin, k_end):
             vl = leader_speed[k - 1]
             back = leader_back[k - 1]
             back_now = leader_back[k]
-            for i in range(i0, i1):
+            free_may_bind = always_exact or vl > lane_max
+            # planMove, follower term (MSCFModel_IDM::_v), vectorised over the block.
+            for j in range(m):
+                i = i0 + j
+                g = (back - pos[i] - min_gap[i]) + min_gap[i]
+                new[j] = speed[i]
+                gap[j] = g
+                uncertain[j] = always_exact
+                free_check[j] = free_may_bind | (g > free_gap_guard[i]) | (speed[i] > lane_max)
+            for _ in range(iters):
+                for j in range(m):
+                    i = i0 + j
+                    nw = new[j]
+                    s = nw * tau[i] + nw * (nw - vl) / two_sqrt_ab[i]
+                    s = (s if s > 0.0 else 0.0) + min_gap[i]
+                    g = gap[j]
+                    g = g if g > NUMERICAL_EPS else NUMERICAL_EPS
+                    p4, unsure = pow4_fast(nw / desired)
+                    acc = a[i] * (1.0 - p4 - (s * s) / (g * g))
+                    if pow2_iters:
+                        nw = nw + acc * dt * inv_iters
+                    else:
+                        nw = nw + acc * dt / iters
+                    nw = nw if nw > 0.0 else 0.0
+                    if pow2_iters:
+                        shrink = (nw - vl) * dt * inv_iters
+                    else:
+                        shrink = (nw - vl) * dt / iters
+                    gap[j] = g - (shrink if shrink > 0.0 else 0.0)
+                    new[j] = nw
+                    uncertain[j] = uncertain[j] | unsure
+            for j in range(m):
+                if uncertain[j] or free_check[j]:
+                    i = i0 + j
+                    v = speed[i]
+                    if uncertain[j]:
+                        new[j] = idm_speed(back - pos[i] - min_gap[i], v, vl, lane_max, a[i],
+                                           tau[i], min_gap[i], two_sqrt_ab[i], delta, dt, iters,
+                                           True)
+                    if free_check[j]:
+                        dist = lane_end - pos[i] - lane_max * dt
+                        v_free = arrival_free_speed(v, dist, lane_max, a[i], tau[i],
+                                                    two_sqrt_ab[i], delta, dt, iters)
+                        new[j] = min(new[j], v_free)
+            # finalizeSpeed, executeMove, collision check.
+            for j in range(m):
+                i = i0 + j
                 v = speed[i]
-                x = pos[i]
-                ai = a[i]
-                # planMove: every vehicle plans from the state before the step.
-                max_next = min(v + ai * dt, max_speed)
-                v_pos = min(max_next, lane_max)
-                gap2pred = back - x - min_gap[i]
-                v_follow = idm_speed(gap2pred, v, vl, lane_max, ai, tau[i], min_gap[i],
-                                     two_sqrt_ab[i], delta, dt, iters, True)
-                v_pos = min(v_pos, v_follow)
-                if (not stable_free or vl > lane_max or v > lane_max
-                        or gap2pred + min_gap[i] > free_gap_guard[i]):
-                    dist = lane_end - x - lane_max * dt
-                    v_pos = min(v_pos, arrival_free_speed(v, dist, lane_max, ai, tau[i],
-                                                          two_sqrt_ab[i], delta, dt, iters))
-                # finalizeSpeed
-                v_min_emergency = max(v - emergency_decel[i] * dt, 0.0)
-                v_min = min(max(v - comfort_decel[i] * dt, 0.0), max(v_pos, v_min_emergency))
-                a_max = (lane_max - v) / dt
-                v_max = min(v + a_max * dt, min(max_next, v_pos))
-                v_next = max(v_min, v_max)
-                if abs(v_next) < eps_speed:
-                    v_next = 0.0
-                x = x + v_next * dt
+                max_next = v + a[i] * dt
+                max_next = max_next if max_next < max_speed else max_speed
+                v_pos = max_next if max_next < lane_max else lane_max
+                v_pos = v_pos if v_pos < new[j] else new[j]
+                v_min_em = v - emergency_decel[i] * dt
+                v_min_em = v_min_em if v_min_em > 0.0 else 0.0
+                v_min_comf = v - comfort_decel[i] * dt
+                v_min_comf = v_min_comf if v_min_comf > 0.0 else 0.0
+                lo = v_pos if v_pos > v_min_em else v_min_em
+                v_min = v_min_comf if v_min_comf < lo else lo
+                v_max = v + (lane_max - v) / dt * dt
+                v_max = v_max if v_max < max_next else max_next
+                v_max = v_max if v_max < v_pos else v_pos
+                v_next = v_max if v_max > v_min else v_min
+                v_next = 0.0 if abs(v_next) < eps_speed else v_next
+                x = pos[i] + v_next * dt
                 speed[i] = v_next
                 pos[i] = x
                 hit = back_now - x < -NUMERICAL_EPS
-                if hit and not colliding[i]:
-                    collisions[i] += 1
+                collisions[i] += hit & ~colliding[i]
                 colliding[i] = hit
-                if keep:
-                    out_speed[i, k - k_begin + col0] = v_next
-                    out_pos[i, k - k_begin + col0] = x - pos_offset
+            if keep:
+                c = k - k_begin + col0
+                for j in range(m):
+                    i = i0 + j
+                    out_speed[i, c] = speed[i]
+                    out_pos[i, c] = pos[i] - pos_offset
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def derive_chunk(speed, pos, t, leader_pos, leader_length, prev_speed, prev_limit, first_row,
+                 limit, dt, accel, gap, brakings, min_gap):
+    """Acceleration, gap, emergency-braking onsets and minimum gap of ``t`` rows of a chunk.
+
+    The same operations as ``ecosumo.engines.base.assemble`` (so the same bits):
+    ``accel = (v[k] - v[k-1]) / dt`` (0 in row 0 of the run), ``gap = (xL - length) - x``,
+    a braking where ``accel <= limit`` begins. ``prev_speed``/``prev_limit`` [N] hold the last
+    row of the previous chunk and are updated; ``brakings``, ``min_gap`` [N] accumulate.
+    """
+    n = speed.shape[0]
+    for i in range(n):
+        v_prev = prev_speed[i]
+        was = prev_limit[i]
+        lo = min_gap[i]
+        count = 0
+        for c in range(t):
+            v = speed[i, c]
+            if first_row and c == 0:
+                acc = 0.0
+            else:
+                acc = (v - v_prev) / dt
+            accel[i, c] = acc
+            g = (leader_pos[c] - leader_length) - pos[i, c]
+            gap[i, c] = g
+            lo = g if g < lo else lo
+            now = acc <= limit[i]
+            if now and (not was or (first_row and c == 0)):
+                count += 1
+            was = now
+            v_prev = v
+        prev_speed[i] = v_prev
+        prev_limit[i] = was
+        brakings[i] += count
+        min_gap[i] = lo

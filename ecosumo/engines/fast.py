@@ -11,19 +11,25 @@ engines' common frame at the end exactly as the SUMO engine does.
 
 Agreement with the SUMO engine (``tests/test_engines.py``): **bit-exact** -- speed, position,
 gap and acceleration differ by 0.0 -- on the CMAP afternoon commute of 2007-05-24 and the EPA
-UDDS at step 0.1 s and 1 s for drivers spanning Table 1 (a 0.2-2, b 1-3, T 0.8-2, s0 1-3,
-corners included), and on a leader that stops from 30 m/s in one step (emergency braking and
-collisions, which SUMO keeps as overlaps). Collision counts are SUMO's collision onsets.
+UDDS at step 0.1 s and 1 s for drivers spanning Table 1 (a 0.2-2, b 1-3, T 0.8-2, s0 1-3, the 16
+corners included), on a leader that stops from 30 m/s in one step (emergency braking, and
+collisions, which SUMO keeps as overlaps), and with delta = 2.5. Exactness needs libm's pow
+(SUMO calls it); the kernel reproduces it without paying for it on every call
+(:func:`ecosumo.engines._idm_kernel.pow_exact`). ``collisions`` counts collision onsets (bumper
+gap below -1e-3 m, SUMO's test, counted in the step it begins, as SUMO reports new collisions).
 
-Two details are not exercised by those traces; the engine evaluates them where they could
-matter: the arrival bound of SUMO's final edge (``MSCFModel_IDM::freeSpeed`` with a gap of 1e6 m)
-never binds while the leader is slower than the lane limit and the bumper gap is below
-``1e5 * s0 / (v_lane * T)`` (13 km at s0 = 1 m, T = 0.8 s): its interaction term is then at least
-100 times smaller than the leader's, so it is evaluated only beyond that gap.
+Where the traces do not reach, the kernel still follows SUMO: the arrival bound of the final edge
+(``MSCFModel_IDM::freeSpeed`` with a gap of 1e6 m) never binds while the leader is below the lane
+limit and the bumper gap below ``1e5 * s0 / (v_lane * T)`` (1.3 km at s0 = 1 m, T = 2 s): its
+interaction term is then at least 100 times smaller than the leader's, so it is evaluated only
+beyond that gap or when the leader is faster (both in the test's drive-away leader).
 
-Cost: about 10 ns per driver-step at step 0.1 s on one core of this machine (see
-``benchmarks/bench_engines.py``); the first call in a fresh environment compiles the kernel
-for a few seconds (numba, cached on disk afterwards).
+Cost on one core of this 2-core VM (``benchmarks/bench_engines.py``, UDDS): about 15 ns per
+driver-step at step 0.1 s and 37 ns at 1 s (four IDM sub-steps) through :func:`simulate_reduce`,
+150-200 times less than the SUMO engine at 1000 drivers. :func:`simulate` costs more (60-120 ns) for
+its [N, K] arrays: fresh memory is slow to touch in this VM. The kernel releases the GIL. The
+first call in a fresh environment compiles the kernel (about 2 s); the compiled code is cached
+on disk (numba ``cache=True``), later processes load it in about 0.3 s.
 """
 
 from __future__ import annotations
@@ -41,8 +47,8 @@ from ecosumo.network import EDGE_SPEED_M_S, edge_length_for
 from ecosumo.traces.trace import Trace
 
 NAME = "fast"
-#: Values per block array handed to a reducer by default (2**21 doubles = 16 MB each).
-CHUNK_VALUES = 2**21
+#: Values per block array handed to a reducer by default (2**18 doubles = 2 MB each).
+CHUNK_VALUES = 2**18
 #: Tolerance of the emergency-braking test on the acceleration [m/s^2] (as in ``base.assemble``).
 _EMERGENCY_TOL_M_S2 = 1e-6
 
@@ -77,7 +83,7 @@ def _setup(trace: Trace, drivers: Drivers, config: EngineConfig) -> _Setup:
         free_gap_guard = 1e5 * s0 / (lane_max * tau)
     lane_end = edge_length_for(trace, LEADER_DEPART_POS_M)
     two_sqrt_ab = 2.0 * np.sqrt(a * b)
-    args = (a, b, tau, s0, two_sqrt_ab, comfort, emergency, free_gap_guard,
+    args = (a, tau, s0, two_sqrt_ab, comfort, emergency, free_gap_guard,
             float(config.v0_m_s), float(lane_max), float(lane_end), float(config.delta), dt, iters)
     depart = np.array([follower_depart_pos(float(s)) for s in s0])
     return _Setup(schedule, lead_v, lead_x, lead_x - LEADER_LENGTH_M, depart, args, dt, iters)
@@ -183,7 +189,7 @@ def simulate_reduce(trace: Trace, drivers: Drivers, config: EngineConfig = Engin
     reducer : callable, optional
         Called with each :class:`Chunk`; its return value is ignored.
     chunk_steps : int, optional
-        Rows per chunk (default: ``CHUNK_VALUES // N``, at least 1: about 16 MB per block).
+        Rows per chunk (default: ``CHUNK_VALUES // N``, at least 1: about 2 MB per block).
 
     Returns
     -------
@@ -198,7 +204,8 @@ def simulate_reduce(trace: Trace, drivers: Drivers, config: EngineConfig = Engin
     if chunk_steps < 1:
         raise EcosumoError(f"chunk_steps must be at least 1, got {chunk_steps}")
     chunk_steps = min(chunk_steps, k_rows)
-    emergency = np.maximum(config.emergency_decel_m_s2, drivers.b_m_s2)[:, None]
+    emergency = np.maximum(config.emergency_decel_m_s2, drivers.b_m_s2)
+    limit = -(emergency - _EMERGENCY_TOL_M_S2)  # as base.assemble
     leader_pos = s.leader_pos_lane - LEADER_DEPART_POS_M
     buf_v = np.empty((n, chunk_steps))
     buf_x = np.empty((n, chunk_steps))
@@ -218,27 +225,14 @@ def simulate_reduce(trace: Trace, drivers: Drivers, config: EngineConfig = Engin
         v, x, acc, gap = buf_v[:, :t], buf_x[:, :t], buf_a[:, :t], buf_g[:, :t]
         first = 0
         if start == 0:
-            v[:, 0] = 0.0
-            x[:, 0] = s.depart_pos_lane - LEADER_DEPART_POS_M
+            buf_v[:, 0] = 0.0
+            buf_x[:, 0] = s.depart_pos_lane - LEADER_DEPART_POS_M
             first = 1
         kernel.advance(*s.args, s.leader_speed, s.leader_back_lane, start + first, stop,
                        state_v, state_x, colliding, collisions, buf_v, buf_x,
                        LEADER_DEPART_POS_M, first)
-        # Derived rows exactly as base.assemble computes them.
-        np.subtract(v[:, 1:], v[:, :-1], out=acc[:, 1:])
-        acc[:, 1:] /= dt
-        if start == 0:
-            acc[:, 0] = 0.0
-        else:
-            np.subtract(v[:, 0], prev_v, out=acc[:, 0])
-            acc[:, 0] /= dt
-        np.subtract((leader_pos[start:stop] - LEADER_LENGTH_M)[None, :], x, out=gap)
-        at_limit = acc <= -(emergency - _EMERGENCY_TOL_M_S2)
-        brakings += (at_limit[:, 0] & ~prev_limit if start else at_limit[:, 0])
-        brakings += (at_limit[:, 1:] & ~at_limit[:, :-1]).sum(axis=1)
-        np.minimum(min_gap, gap.min(axis=1), out=min_gap)
-        prev_v[:] = v[:, -1]
-        prev_limit[:] = at_limit[:, -1]
+        kernel.derive_chunk(buf_v, buf_x, t, leader_pos[start:stop], LEADER_LENGTH_M, prev_v,
+                            prev_limit, start == 0, limit, dt, buf_a, buf_g, brakings, min_gap)
         if reducer is not None:
             reducer(Chunk(start=start, stop=stop, step_s=dt, time_s=np.arange(start, stop) * dt,
                           leader_speed_m_s=s.schedule[start:stop],
