@@ -17,8 +17,10 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ecosumo.drivers import TEST, draw_test_drivers, draw_uniform_drivers
-from ecosumo.engines.base import LEADER_DEPART_POS_M, EngineConfig, Trajectories
+from ecosumo.drivers import draw_test_drivers, draw_uniform_drivers
+from ecosumo.engines.base import (LEADER_DEPART_POS_M, Drivers, EngineConfig, iter_chunks,
+                                  leader_schedule)
+from ecosumo.reduction import CHUNK_ROWS, TripReducer
 from ecosumo.traces.trace import Trace
 
 
@@ -64,70 +66,39 @@ def traffic_trace(traffic: dict, step_s: float) -> Trace:
                               traffic.get("period"), step_s)
 
 
-def arrival_rows(traj: Trajectories) -> np.ndarray:
-    """Row at which each follower stops for good (the last row its position changes).
-
-    A follower still moving in the last row has not arrived: its arrival is -1.
-    """
-    moved = np.diff(traj.position_m, axis=1) != 0.0
-    any_moved = moved.any(axis=1)
-    last = moved.shape[1] - 1 - np.argmax(moved[:, ::-1], axis=1)
-    arrival = np.where(any_moved, last + 1, 0)
-    still_moving = traj.speed_m_s[:, -1] > 0.0
-    return np.where(still_moving, -1, arrival)
-
-
-def driver_rows(task: BatchTask, trace: Trace, traj: Trajectories) -> pd.DataFrame:
+def driver_rows(task: BatchTask, trace: Trace, red: TripReducer, drivers: Drivers,
+                collisions: np.ndarray, brakings: np.ndarray, min_gap: np.ndarray) -> pd.DataFrame:
     """Per-driver results of a batch, one row per driver and vehicle."""
-    from ecosumo.physics.fuel import trip_fuel_l
-    from ecosumo.vehicles import get_vehicle
-
     dt = task.config.step_s
-    arrival = arrival_rows(traj)
-    arrived = arrival >= 0
-    last = np.where(arrived, arrival, traj.n_steps - 1)
-    rows = np.arange(traj.n_drivers)
-    distance = traj.position_m[rows, last] - traj.position_m[:, 0]
-    # Fuel is integrated over each driver's own trip, steps 1..arrival (a still-moving driver:
-    # to the end of the simulation). Row k stands for the step ending at row k: speed v_k,
-    # acceleration (v_k - v_{k-1}) / dt, as SUMO moves it. After arrival a driver stands still,
-    # P = 0 and eq. (5) gives alpha0, so the idle rows after arrival are subtracted exactly.
-    idle_rows_after = (traj.n_steps - 1) - last
-    grade = trace.grade_at(traj.position_m) if trace.has_elevation else 0.0
-    elevation = trace.elevation_at(traj.position_m) if trace.has_elevation else 0.0
-    drv = traj.drivers
+    last = red.trip_end_rows()
     base = {
         "traffic": task.traffic["name"], "kind": task.traffic.get("kind", ""),
-        "group": task.group, "driver": drv.driver_id,
-        "a_m_s2": drv.a_m_s2, "b_m_s2": drv.b_m_s2, "T_s": drv.T_s, "s0_m": drv.s0_m,
-        "distance_m": distance, "travel_time_s": last * dt, "arrived": arrived,
-        "collisions": traj.collisions, "emergency_brakings": traj.emergency_brakings,
-        "min_gap_m": traj.min_gap_m, "final_gap_m": traj.gap_m[rows, last],
-        "max_speed_m_s": traj.speed_m_s.max(axis=1),
+        "group": task.group, "driver": drivers.driver_id,
+        "a_m_s2": drivers.a_m_s2, "b_m_s2": drivers.b_m_s2, "T_s": drivers.T_s,
+        "s0_m": drivers.s0_m,
+        "distance_m": red.final_pos - red.first_pos, "travel_time_s": last * dt,
+        "arrived": red.arrival_rows() >= 0, "collisions": collisions,
+        "emergency_brakings": brakings, "min_gap_m": min_gap, "final_gap_m": red.final_gap,
+        "max_speed_m_s": red.max_speed,
     }
     emissions = {}
-    compared = emission_subset(task, drv.driver_id)
-    if compared.any():
-        from ecosumo.emissions import model_label, sumo_fuel_l
+    if red.keep.any():
+        from ecosumo.emissions import sumo_fuel_l
 
         classes = sorted({c for cs in task.emission_classes.values() for c in cs})
-        speed, pos = traj.speed_m_s, traj.position_m
-        if not compared.all():
-            speed, pos = speed[compared], pos[compared]
-        fuel_by_class = sumo_fuel_l((speed, pos), trace, classes, step_s=dt,
-                                    until_step=last[compared])
+        fuel_by_class = sumo_fuel_l((red.kept_speed, red.kept_pos), trace, classes, step_s=dt,
+                                    until_step=last[red.keep])
         for c in classes:
-            emissions[c] = np.full(traj.n_drivers, np.nan)
-            emissions[c][compared] = fuel_by_class[c]
+            emissions[c] = np.full(len(drivers), np.nan)
+            emissions[c][red.keep] = fuel_by_class[c]
     frames = []
     for name in task.vehicles:
-        vehicle = get_vehicle(name)
-        fuel = trip_fuel_l(traj.speed_m_s[:, 1:], traj.accel_m_s2[:, 1:], dt, vehicle=vehicle,
-                           grade=_rows(grade), elevation_m=_rows(elevation))
-        fuel = fuel - vehicle.alpha0 * dt * idle_rows_after
-        df = pd.DataFrame({**base, "vehicle": name, "fuel_l": fuel})
-        for cls in task.emission_classes.get(name, ()) if emissions else ():
-            df[f"fuel_l_{model_label(cls)}"] = emissions[cls]
+        df = pd.DataFrame({**base, "vehicle": name, "fuel_l": red.trip_fuel_l(name, dt)})
+        if emissions:
+            from ecosumo.emissions import model_label
+
+            for cls in task.emission_classes.get(name, ()):
+                df[f"fuel_l_{model_label(cls)}"] = emissions[cls]
         frames.append(df)
     return pd.concat(frames, ignore_index=True)
 
@@ -141,52 +112,58 @@ def emission_subset(task: BatchTask, driver_id: np.ndarray) -> np.ndarray:
     return driver_id < task.emission_drivers
 
 
-def _rows(x):
-    return x[:, 1:] if isinstance(x, np.ndarray) else x
-
-
 def run_batch(task: BatchTask) -> str:
     """Simulate one batch and persist it; returns the batch file path."""
     from ecosumo.engines import get_engine
     from ecosumo.network import build_corridor_network
+    from ecosumo.vehicles import get_vehicle
 
     trace = traffic_trace(task.traffic, task.config.step_s)
     ids = np.arange(task.first_driver, task.first_driver + task.n_drivers)
     draw = draw_test_drivers if task.group == "test" else draw_uniform_drivers
     drivers = draw(task.ranges, ids, task.seed)
-    engine = get_engine(task.engine)
-    kwargs = {}
-    if task.engine == "sumo":
-        kwargs["network"] = build_corridor_network(trace, task.network_edges,
-                                                   start_offset_m=LEADER_DEPART_POS_M)
-    traj = engine.simulate(trace, drivers, task.config, **kwargs)
-    table = driver_rows(task, trace, traj)
+    vehicles = {name: get_vehicle(name) for name in task.vehicles}
+    n_rows = leader_schedule(trace, task.config).size
+    red = TripReducer(trace, len(drivers), n_rows, vehicles,
+                      keep=emission_subset(task, ids), envelope=task.group == "train")
     path = task.path
     path.parent.mkdir(parents=True, exist_ok=True)
+    engine = get_engine(task.engine)
+    if task.engine == "fast" and not task.save_trajectories:
+        summary = engine.simulate_reduce(trace, drivers, task.config, red, chunk_steps=CHUNK_ROWS)
+    else:
+        kwargs = {}
+        if task.engine == "sumo":
+            kwargs["network"] = build_corridor_network(trace, task.network_edges,
+                                                       start_offset_m=LEADER_DEPART_POS_M)
+        summary = engine.simulate(trace, drivers, task.config, **kwargs)
+        for chunk in iter_chunks(summary, CHUNK_ROWS, task.config.step_s):
+            red(chunk)
+        if task.save_trajectories and task.group == "train":
+            _atomic_savez(path.with_suffix(".traj.npz"), time_s=summary.time_s,
+                          leader_speed_m_s=summary.leader_speed_m_s,
+                          leader_position_m=summary.leader_position_m,
+                          speed_m_s=summary.speed_m_s, position_m=summary.position_m,
+                          gap_m=summary.gap_m, a_m_s2=drivers.a_m_s2, b_m_s2=drivers.b_m_s2,
+                          T_s=drivers.T_s, s0_m=drivers.s0_m, driver=drivers.driver_id)
+    table = driver_rows(task, trace, red, drivers, summary.collisions,
+                        summary.emergency_brakings, summary.min_gap_m)
     if task.group == "train":
-        _write_envelope(path.with_suffix(".envelope.npz"), traj)
-        if task.save_trajectories:
-            _atomic_savez(path.with_suffix(".traj.npz"), time_s=traj.time_s,
-                          leader_speed_m_s=traj.leader_speed_m_s,
-                          leader_position_m=traj.leader_position_m, speed_m_s=traj.speed_m_s,
-                          position_m=traj.position_m, gap_m=traj.gap_m,
-                          a_m_s2=drivers.a_m_s2, b_m_s2=drivers.b_m_s2, T_s=drivers.T_s,
-                          s0_m=drivers.s0_m, driver=drivers.driver_id)
+        _write_envelope(path.with_suffix(".envelope.npz"), red, drivers, task.config.step_s)
     tmp = path.with_suffix(".parquet.tmp")
     table.to_parquet(tmp, index=False)
     os.replace(tmp, path)  # the batch exists only once it is complete
     return str(path)
 
 
-def _write_envelope(path: Path, traj: Trajectories) -> None:
+def _write_envelope(path: Path, red: TripReducer, drivers: Drivers, step_s: float) -> None:
     """Per-step min / max / sum / sum of squares of follower speed: mergeable across batches."""
-    v = traj.speed_m_s
-    keep = min(8, traj.n_drivers)
-    _atomic_savez(path, time_s=traj.time_s, leader_speed_m_s=traj.leader_speed_m_s,
-                  leader_position_m=traj.leader_position_m, v_min=v.min(axis=0),
-                  v_max=v.max(axis=0), v_sum=v.sum(axis=0), v_sq=(v * v).sum(axis=0),
-                  n=np.array(traj.n_drivers), sample_speed=v[:keep],
-                  sample_position=traj.position_m[:keep], sample_driver=traj.drivers.driver_id[:keep])
+    m = red.sample_speed.shape[0]
+    _atomic_savez(path, time_s=np.arange(red.k) * step_s,
+                  leader_speed_m_s=red.leader_speed, leader_position_m=red.leader_pos,
+                  v_min=red.v_min, v_max=red.v_max, v_sum=red.v_sum, v_sq=red.v_sq,
+                  n=np.array(red.n), sample_speed=red.sample_speed, sample_position=red.sample_pos,
+                  sample_driver=drivers.driver_id[:m])
 
 
 def _atomic_savez(path: Path, **arrays) -> None:

@@ -5,17 +5,15 @@
 :mod:`ecosumo.study`) plus the trace files the manifest names, and writes ``DIR/figures/*.png``
 and ``DIR/report.html`` (figures referenced relatively, tables as HTML). The paper's numbers come
 from ``data/paper_results.toml``; every sentence comparing them with ours is generated from the
-numbers, never tuned. Plotting lives in :mod:`ecosumo.figures`.
+numbers, never tuned (both in :mod:`ecosumo.paper`). Plotting lives in :mod:`ecosumo.figures`.
 """
 
 from __future__ import annotations
 
 import html
 import json
-import math
 import re
 import time
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -25,11 +23,10 @@ import pandas as pd
 from ecosumo import figures as F
 from ecosumo.drivers import PARAMETERS, TEST_RELATIVE_SD
 from ecosumo.errors import EcosumoError, InputError
+from ecosumo.paper import (HEADLINE, compare_dcor, compare_gpr, compare_quintic, compare_test,
+                           fmt, headline_rows, load_paper_results, paper_key, paper_scenario,
+                           paper_value, paper_vehicle)
 
-#: The paper's own numbers (Tables 3-5 and the text), keyed by traffic kind and vehicle category.
-PAPER_RESULTS_PATH = Path(__file__).resolve().parents[1] / "data" / "paper_results.toml"
-PAPER_TRAFFIC = {"local": "Local (“Transient” in Tables 4-5)", "highway": "Highway"}
-PAPER_VEHICLE = {"car": "Passenger Car (Honda Accord)", "truck": "Light-Duty Truck (Ford F150)"}
 #: Days and parts of the day whose trips make the "week of commute" of Figs. 4-5.
 COMMUTE_DAYS = ("Monday", "Tuesday", "Wednesday", "Thursday")
 COMMUTE_PERIODS = ("morning", "afternoon")
@@ -37,8 +34,12 @@ COMMUTE_PERIODS = ("morning", "afternoon")
 SAMPLE_DRIVERS = 4
 #: Groups of drivers by maximum acceleration in the route table ("deciles").
 A_GROUPS = 10
-NO_PAPER = "no paper counterpart"
-SHORT = F.PARAMETER_SHORT
+#: What each engine of ``ecosumo.engines.ENGINES`` is, for the report's first lines.
+ENGINE_DESCRIPTIONS = {
+    "sumo": "SUMO {sumo} through libsumo: SUMO's own IDM car-following (the engine of record)",
+    "fast": "ecosumo's compiled re-implementation of SUMO {sumo}'s IDM, step for step "
+            "(ecosumo.engines.fast), not SUMO itself",
+}
 
 
 # --- loading ----------------------------------------------------------------------------------
@@ -63,6 +64,10 @@ class Results:
         return self.manifest["scenario"]
 
     @property
+    def engine(self) -> str:
+        return str(self.manifest.get("engine", self.scenario.get("engine", "?")))
+
+    @property
     def step_s(self) -> float:
         return float(self.scenario.get("step_s", 0.1))
 
@@ -77,31 +82,6 @@ def _read_csv(path: Path) -> pd.DataFrame:
         return pd.read_csv(path)
     except (FileNotFoundError, pd.errors.EmptyDataError):
         return pd.DataFrame()
-
-
-def load_paper_results(path: str | Path | None = None) -> dict:
-    """The paper's numbers, ``data/paper_results.toml`` (see its header for the sources)."""
-    p = Path(path) if path is not None else PAPER_RESULTS_PATH
-    try:
-        return tomllib.loads(p.read_text())
-    except (OSError, tomllib.TOMLDecodeError) as exc:
-        raise InputError(str(p), f"cannot read the paper's numbers ({exc})",
-                         "restore data/paper_results.toml from the repository") from None
-
-
-def vehicle_category(kind: str) -> str | None:
-    """The paper's vehicle category of a catalogue ``kind``: "car", "truck" or None."""
-    k = (kind or "").lower()
-    if k == "passenger_car":
-        return "car"
-    return "truck" if "truck" in k else None
-
-
-def paper_key(traffic_kind: str, vehicle_kind: str) -> tuple[str, str] | None:
-    """Key into paper_results.toml, or None when the scenario has no paper counterpart."""
-    t = (traffic_kind or "").lower()
-    cat = vehicle_category(vehicle_kind)
-    return (t, cat) if t in PAPER_TRAFFIC and cat else None
 
 
 def load_results(out_dir: str | Path) -> Results:
@@ -143,30 +123,13 @@ def table(res: Results, name: str) -> pd.DataFrame:
     return res.tables.get(name, pd.DataFrame())
 
 
-def paper_value(res: Results, section: str, key: tuple[str, str] | None):
-    if key is None:
-        return None
-    return res.paper.get(section, {}).get(key[0], {}).get(key[1])
+def _row(df: pd.DataFrame, label: str) -> pd.Series | None:
+    """The first row of table ``df`` for scenario ``label``, or None."""
+    sub = df[df["scenario"] == label] if not df.empty else df
+    return sub.iloc[0] if not sub.empty else None
 
 
 # --- formatting -------------------------------------------------------------------------------
-
-
-def fmt(x, spec: str = ".4g") -> str:
-    """A number for the report: NaN and None as a dash, never as "nan"."""
-    if x is None:
-        return "—"
-    if isinstance(x, (bool, np.bool_)):
-        return "yes" if x else "no"
-    if isinstance(x, (int, np.integer)):
-        return str(int(x))
-    if isinstance(x, (float, np.floating)):
-        if not math.isfinite(float(x)):
-            return "—"
-        if spec == ".4g" and 1e3 <= abs(float(x)) < 1e9:  # lengths in m, times in s: no exponent
-            spec = ".0f"
-        return format(float(x), spec).replace("-", "−")
-    return str(x)
 
 
 def html_table(columns: list[str], rows: list[list], *, spec: str = ".4g") -> str:
@@ -193,99 +156,6 @@ def bullets(items: list[str]) -> str:
 
 def _safe(name: str) -> str:
     return re.sub(r"[^A-Za-z0-9_.-]+", "_", name)
-
-
-def _ranking(values: dict[str, float]) -> list[str]:
-    return sorted(values, key=lambda p: -values[p])
-
-
-def _relation(ours: float, paper: float, higher: str = "higher", lower: str = "lower") -> str:
-    if not (math.isfinite(ours) and math.isfinite(paper)):
-        return ""
-    return higher if ours > paper else lower if ours < paper else "equal"
-
-
-# --- comparisons (sentences generated from the numbers) ---------------------------------------
-
-
-def compare_dcor(ours: dict[str, float], p_values: dict[str, float], alpha: float,
-                 paper: dict[str, float] | None, paper_significant: list[str] | None) -> str:
-    """One sentence on Table 3: dominant parameter, order, significant set, dominance ratio."""
-    mine = _ranking(ours)
-    sig = [p for p in PARAMETERS if p in p_values and p_values[p] < alpha]
-    ratio = ours[mine[0]] / ours[mine[1]] if len(mine) > 1 and ours[mine[1]] > 0 else None
-    own = (f"ours: order {' > '.join(SHORT[p] for p in mine)}, significant (p < {alpha:g}): "
-           f"{', '.join(SHORT[p] for p in sig) or 'none'}")
-    if paper is None:
-        return f"{own}; {NO_PAPER}."
-    theirs = _ranking(paper)
-    psig = [p for p in PARAMETERS if p in (paper_significant or [])]
-    dom = "agrees" if mine[0] == theirs[0] else "disagrees"
-    parts = [f"Dominant parameter {dom} (ours {SHORT[mine[0]]} {fmt(ours[mine[0]], '.3f')}, paper "
-             f"{SHORT[theirs[0]]} {fmt(paper[theirs[0]], '.4f')})",
-             f"full order {'agrees' if mine == theirs else 'differs'} (ours "
-             f"{' > '.join(SHORT[p] for p in mine)}, paper {' > '.join(SHORT[p] for p in theirs)})"]
-    if set(sig) == set(psig):
-        parts.append(f"significant set agrees ({', '.join(SHORT[p] for p in sig) or 'none'})")
-    else:
-        only_o = [SHORT[p] for p in sig if p not in psig]
-        only_p = [SHORT[p] for p in psig if p not in sig]
-        parts.append("significant set differs (" + "; ".join(
-            x for x in (f"only ours: {', '.join(only_o)}" if only_o else "",
-                        f"only the paper's: {', '.join(only_p)}" if only_p else "") if x) + ")")
-    pratio = paper[theirs[0]] / paper[theirs[1]] if paper[theirs[1]] > 0 else None
-    if ratio is None:
-        parts.append("our second strongest is ≤ 0, so the strongest dominates completely")
-    else:
-        holds = "holds" if ratio >= 10 else "does not hold"
-        parts.append(f"strongest / second strongest: ours {ratio:.1f}×, paper "
-                     f"{fmt(pratio, '.1f')}× (the paper's 'at least one order of magnitude' "
-                     f"{holds} in ours)")
-    return "; ".join(parts) + "."
-
-
-def _paper_where(text: str, x: float) -> str:
-    nums = [float(n) for n in re.findall(r"\d+(?:\.\d+)?", text)]
-    if len(nums) >= 2:
-        inside = "inside" if nums[0] <= x <= nums[1] else "outside"
-        return f"paper: {text} m/s², ours {inside}"
-    if nums:
-        return f"paper: {text} m/s², ours {abs(x - nums[0]):.2f} m/s² away"
-    return f"paper: {text}"
-
-
-def compare_quintic(q: pd.Series, paper: dict | None, spread_paper: float | None,
-                    extremes: dict | None) -> str:
-    own = (f"Fitted curve lowest at a = {q['x_bottom']:.2f} m/s², highest at a = "
-           f"{q['x_peak']:.2f} m/s², spread {q['spread_pct']:.1f} %")
-    if paper is None:
-        return f"{own}; {NO_PAPER}."
-    parts = [f"R² ours {q['r2']:.3f} vs paper {paper['r2']:.4g} ({_relation(q['r2'], paper['r2'])})",
-             f"RMSE ours {q['rmse_l']:.4g} L vs paper {paper['rmse_l']:.4g} L "
-             f"(×{q['rmse_l'] / paper['rmse_l']:.2f})"]
-    if spread_paper is not None:
-        parts.append(f"bottom-to-peak spread ours {q['spread_pct']:.1f} % vs paper {spread_paper:g} %")
-    if extremes:
-        parts.append(f"lowest fuel at a = {q['x_bottom']:.2f} m/s² ("
-                     f"{_paper_where(extremes['lowest'], q['x_bottom'])})")
-        parts.append(f"peak at a = {q['x_peak']:.2f} m/s² ({_paper_where(extremes['peak'], q['x_peak'])})")
-    return "; ".join(parts) + "."
-
-
-def compare_gpr(g: pd.Series, q: pd.Series | None, paper: dict | None) -> str:
-    parts = []
-    if paper is not None:
-        parts.append(f"R² ours {g['r2']:.3f} vs paper {paper['r2']:.2f} "
-                     f"({_relation(g['r2'], paper['r2'])}); RMSE ours {g['rmse_l']:.4g} L vs "
-                     f"paper {paper['rmse_l']:.4g} L (×{g['rmse_l'] / paper['rmse_l']:.2f})")
-    else:
-        parts.append(NO_PAPER)
-    if q is not None:
-        better = g["r2"] > q["r2"] and g["rmse_l"] < q["rmse_l"]
-        parts.append(f"GPR vs our quintic: R² {g['r2']:.3f} vs {q['r2']:.3f}, RMSE {g['rmse_l']:.4g} "
-                     f"vs {q['rmse_l']:.4g} L: GPR {'better on both' if better else 'not better on both'}"
-                     " (paper: GPR better in all four scenarios)")
-    return f"Inputs {g['features']}: " + "; ".join(parts) + "."
 
 
 # --- the report -------------------------------------------------------------------------------
@@ -315,7 +185,7 @@ def _header(w: _Writer) -> str:
     a = sc.get("analysis", {})
     out = [html_table(["item", "value"], [
         ["scenario", sc.get("name")], ["scenario file", sc.get("path")],
-        ["engine", m.get("engine", sc.get("engine"))], ["seed", m.get("seed", sc.get("seed"))],
+        ["engine", res.engine], ["seed", m.get("seed", sc.get("seed"))],
         ["training drivers (Table 1, uniform)", sc.get("drivers")],
         ["test drivers (eq. 22)", a.get("test_drivers", 0)],
         ["traffic", ", ".join(f"{t['name']} ({t.get('kind') or 'no kind'})" for t in sc["traffic"])],
@@ -331,13 +201,13 @@ def _header(w: _Writer) -> str:
                                                [[k, v] for k, v in timings.items()]))
     out.append("<h3>Vehicles</h3>" + html_table(
         ["vehicle", "kind", "coefficients", "paper column", "description"],
-        [[v, i["kind"], i["coefficients"], PAPER_VEHICLE.get(vehicle_category(i["kind"]), NO_PAPER),
+        [[v, i["kind"], i["coefficients"], paper_vehicle(i["kind"]),
           i["description"]] for v, i in res.vehicle_info.items()]))
     out.append("<h3>Versions</h3>" + html_table(
         ["package", "version"], [[k, v if v is not None else "not installed"]
                                  for k, v in m.get("versions", {}).items()]))
     cmd = (f"ecosumo run {sc.get('path')} --out {res.out_dir} --drivers {sc.get('drivers')} "
-           f"--test-drivers {a.get('test_drivers', 0)} --engine {m.get('engine', sc.get('engine'))}")
+           f"--test-drivers {a.get('test_drivers', 0)} --engine {res.engine}")
     if m.get("identity", {}).get("save_trajectories"):
         cmd += " --save-trajectories"
     out.append("<h3>How to reproduce</h3><pre>" + html.escape(cmd) + "\n" +
@@ -345,6 +215,16 @@ def _header(w: _Writer) -> str:
     out.append(para("Same scenario file, seed, engine and driver counts give the same drivers and "
                     "the same numbers; the worker count does not change results."))
     return "".join(out)
+
+
+def engine_statement(res: Results) -> str:
+    """The sentence at the top of the report naming the engine that simulated the drivers."""
+    sumo = res.manifest.get("versions", {}).get("eclipse-sumo") or "(version not recorded)"
+    what = ENGINE_DESCRIPTIONS.get(res.engine, "an engine unknown to this version of ecosumo")
+    out = f"Engine: {res.engine}. The drivers were simulated by {what.format(sumo=sumo)}."
+    if res.scenario.get("compare_emissions"):
+        out += " SUMO's emission models are run by SUMO itself (libsumo) on the same trajectories."
+    return out
 
 
 def _requirement(w: _Writer) -> str:
@@ -511,7 +391,7 @@ def _dcor(w: _Writer) -> str:
         if sub.empty:
             continue
         key = res.paper_keys[label]
-        pap = paper_value(res, "dcor", key)
+        pap = paper_value(res.paper, "dcor", key)
         psig = res.paper.get("significant", {}).get(key[0]) if key else None
         for _, r in sub.iterrows():
             p = r["parameter"]
@@ -519,7 +399,7 @@ def _dcor(w: _Writer) -> str:
                          pap.get(p) if pap else None, (p in psig) if psig is not None else None])
         ours = dict(zip(sub["parameter"], sub["dcor"]))
         pv = dict(zip(sub["parameter"], sub["p_value"]))
-        where = f" vs paper {PAPER_TRAFFIC[key[0]]} / {PAPER_VEHICLE[key[1]]}" if key else ""
+        where = f" vs paper {paper_scenario(key)}" if key else ""
         sentences.append(f"{label}{where}: " + compare_dcor(ours, pv, alpha, pap, psig))
     out.append(html_table(["scenario", "parameter", "ours dcor", "p-value", f"ours p < {alpha:g}",
                            "paper r_xy (Table 3)", "paper significant"], rows))
@@ -559,8 +439,8 @@ def _quintic(w: _Writer) -> str:
                        "note": "" if q is None else f"R² = {q['r2']:.3f}\nspread {q['spread_pct']:.1f} %"})
         if q is None:
             continue
-        pap = paper_value(res, "quintic", key)
-        spread = paper_value(res, "spread_pct", key)
+        pap = paper_value(res.paper, "quintic", key)
+        spread = paper_value(res.paper, "spread_pct", key)
         rows.append([label, q["n"], q["r2"], pap["r2"] if pap else None, q["rmse_l"],
                      pap["rmse_l"] if pap else None, q["spread_pct"], spread, q["x_bottom"], q["x_peak"]]
                     + [q[f"z{i}"] for i in range(1, 7)])
@@ -594,7 +474,7 @@ def _gpr(w: _Writer) -> str:
         if sub.empty:
             continue
         g = sub.iloc[0]
-        pap = paper_value(res, "gpr", res.paper_keys[label])
+        pap = paper_value(res.paper, "gpr", res.paper_keys[label])
         qs = qt[qt["scenario"] == label] if not qt.empty else qt
         rows.append([label, g["features"], g["n"], g["r2"], pap["r2"] if pap else None, g["rmse_l"],
                      pap["rmse_l"] if pap else None, g["fold_r2_min"], g["fold_r2_max"]])
@@ -636,7 +516,7 @@ def _model_test(w: _Writer) -> str:
         if row.empty or t.empty:
             continue
         r = row.iloc[0]
-        pap = paper_value(res, "test", res.paper_keys[label])
+        pap = paper_value(res.paper, "test", res.paper_keys[label])
         note = f"test RMSE = {r['rmse_l']:.4f} L" + (f"\npaper: {pap['rmse_l']} L" if pap else "")
         p15.append({"title": label, "note": note,
                     "cv": (c["observed_l"], c["predicted_l"]) if not c.empty else None,
@@ -648,17 +528,7 @@ def _model_test(w: _Writer) -> str:
                     "note": f"KL(P‖Q) = {r['kl']:.4f} nats" + (f"\npaper: {pap['kl']}" if pap else "")})
         rows.append([label, r["features"], r["n"], r["set_aside"], r["r2"], r["rmse_l"],
                      pap["rmse_l"] if pap else None, r["kl"], pap["kl"] if pap else None])
-        if pap:
-            sentences.append(
-                f"{label} (the paper's example, passenger car in local traffic): test RMSE ours "
-                f"{r['rmse_l']:.4g} L vs paper {pap['rmse_l']} L (×{r['rmse_l'] / pap['rmse_l']:.2f}); "
-                f"KL ours {r['kl']:.4f} vs paper {pap['kl']} ({_relation(r['kl'], pap['kl'])}). Ours "
-                f"bins both samples on {bins} equal bins over their pooled range with a 0.5 "
-                "pseudo-count per bin; the paper does not give its binning, so KL values are only "
-                "roughly comparable.")
-        else:
-            sentences.append(f"{label}: test RMSE {r['rmse_l']:.4g} L, KL {r['kl']:.4f}; the paper "
-                             "reports its model test only for the passenger car in local traffic.")
+        sentences.append(compare_test(label, r, pap, bins))
     ncols = len(res.scenario["vehicles"])
     out.append(w.figure(F.predicted_vs_observed(p15, title=f"{w.name}: GPR prediction against "
                                                 "simulation (paper Fig. 15)", ncols=ncols),
@@ -682,25 +552,9 @@ def _headline(w: _Writer) -> str:
     qt, tt = table(res, "quintic"), table(res, "test")
     rows = []
     for label, _, _ in res.scenario_labels():
-        key = res.paper_keys[label]
-        q = qt[qt["scenario"] == label] if not qt.empty else qt
-        if not q.empty:
-            spread = paper_value(res, "spread_pct", key)
-            ours = float(q.iloc[0]["spread_pct"])
-            rows.append(["fuel spread over a, bottom to peak [%]", label, ours, spread,
-                         NO_PAPER if spread is None else f"ours {_relation(ours, spread)} "
-                         f"by {abs(ours - spread):.1f} points"])
-        t = tt[tt["scenario"] == label] if not tt.empty else tt
-        pap = paper_value(res, "test", key)
-        if not t.empty and pap:
-            r = t.iloc[0]
-            rows.append(["model test RMSE [L]", label, r["rmse_l"], pap["rmse_l"],
-                         f"ours ×{r['rmse_l'] / pap['rmse_l']:.2f}"])
-            rows.append(["model test KL divergence [nats]", label, r["kl"], pap["kl"],
-                         f"ours {_relation(r['kl'], pap['kl'])} (binning differs, see below)"])
-    out = [para("The abstract's spreads (29 % for the truck, 15 % for the car, local traffic; the "
-                "text gives 14 % for the car, and 23 % / 15 % on the highway) and the model test "
-                "(RMSE 0.0043 L, KL 0.0823, passenger car in local traffic) beside ours.")]
+        rows += headline_rows(label, _row(qt, label), _row(tt, label), res.paper,
+                              res.paper_keys[label])
+    out = [para(HEADLINE)]
     out.append(html_table(["quantity", "scenario", "ours", "paper", "difference"], rows) if rows
                else para("No scenario of this run has a paper counterpart."))
     summary = table(res, "summary")
@@ -709,6 +563,16 @@ def _headline(w: _Writer) -> str:
             "scenario", "kind", "drivers", "mean_fuel_l", "min_fuel_l", "max_fuel_l",
             "mean_distance_m", "mean_l_per_100km"]))
     return "".join(out)
+
+
+def emission_compared(kept: pd.DataFrame, models) -> pd.DataFrame:
+    """The drivers of ``kept`` that SUMO's emission ``models`` ran on: a trip fuel under every one.
+
+    The scenario's ``[emissions] drivers`` subset leaves the other drivers' ``fuel_l_<model>``
+    NaN; these rows are the ``n`` drivers of ``tables/emissions.csv``.
+    """
+    cols = [f"fuel_l_{m}" for m in models if f"fuel_l_{m}" in kept]
+    return kept[np.isfinite(kept[cols].to_numpy(float)).all(axis=1)]
 
 
 def _emissions(w: _Writer) -> str:
@@ -727,33 +591,41 @@ def _emissions(w: _Writer) -> str:
         for _, r in sub.iterrows():
             means[i, 1 + models.index(r["model"])] = r["mean_fuel_l"]
         kept = w.kept(traffic, v)
-        panels.append({"title": label, "paper_l": kept["fuel_l"].to_numpy(),
+        compared = emission_compared(kept, sub["model"])
+        panels.append({"title": label, "paper_l": compared["fuel_l"].to_numpy(),
                        "models": {f"{r['model']} (ρ = {r['spearman_rho']:.2f})":
-                                  kept[f"fuel_l_{r['model']}"].to_numpy() for _, r in sub.iterrows()
+                                  compared[f"fuel_l_{r['model']}"].to_numpy() for _, r in sub.iterrows()
                                   if f"fuel_l_{r['model']}" in kept}})
+        n = sorted({int(x) for x in sub["n"]}) if "n" in sub else [len(compared)]
+        n_text = str(n[0]) if len(n) == 1 else f"{n[0]}–{n[-1]}"  # n per model, normally one value
         sentences.append(
-            f"{label}: mean fuel of the SUMO models / paper model {sub['ratio_to_paper_model'].min():.2f}"
+            f"{label}: {n_text} of the {len(kept)} kept drivers compared; mean fuel of the SUMO models / paper model {sub['ratio_to_paper_model'].min():.2f}"
             f"–{sub['ratio_to_paper_model'].max():.2f}; Spearman ρ per driver "
             f"{sub['spearman_rho'].min():.2f} to {sub['spearman_rho'].max():.2f}; dominant parameter "
             f"agrees for {int(sub['same_dominant'].sum())} of {len(sub)} models, full dcor ranking "
             f"for {int(sub['same_ranking'].sum())} of {len(sub)}.")
+    subset = int(res.scenario.get("emission_drivers", 0) or 0)
+    who = (f"the scenario's [emissions] drivers subset: the kept training drivers with id below "
+           f"{subset} (emissions.drivers = {subset})" if subset > 0 else
+           "every kept training driver (emissions.drivers = 0: all)")
     out = [para("SUMO's own fuel models run on the same trajectories (classes per vehicle from "
-                "data/vehicles.toml or the scenario). ρ is Spearman's rank correlation of trip fuel "
+                f"data/vehicles.toml or the scenario), compared on {who}; n is the number of "
+                "drivers compared. ρ is Spearman's rank correlation of trip fuel "
                 "per driver between the paper's model and the SUMO model; the rankings order the "
-                "four parameters by dcor with each model's fuel."),
-           frame_table(et, ["scenario", "model", "mean_fuel_l", "paper_mean_fuel_l",
+                "four parameters by dcor with each model's fuel, on the same drivers."),
+           frame_table(et, ["scenario", "model", "n", "mean_fuel_l", "paper_mean_fuel_l",
                             "ratio_to_paper_model", "spearman_rho", "dcor_ranking",
                             "paper_model_ranking", "same_dominant", "same_ranking"]),
            bullets(sentences)]
     fig = F.emission_means(labels, ["paper model, eq. (5)"] + models, means,
                            title=f"{w.name}: mean trip fuel by fuel model")
-    out.append(w.figure(fig, "emissions_mean_fuel.png", "Mean trip fuel of the kept drivers under "
-                        "each fuel model (no paper counterpart)."))
+    out.append(w.figure(fig, "emissions_mean_fuel.png", "Mean trip fuel of the compared drivers (n "
+                        "in the table) under each fuel model (no paper counterpart)."))
     fig = F.emission_scatter(panels, title=f"{w.name}: trip fuel per driver, SUMO models against "
                              "the paper's", ncols=len(res.scenario["vehicles"]))
-    out.append(w.figure(fig, "emissions_per_driver.png", "Per driver: each SUMO model's trip fuel "
-                        "against the paper model's, each as the deviation from its own mean over "
-                        "the drivers (no paper counterpart)."))
+    out.append(w.figure(fig, "emissions_per_driver.png", "Per compared driver: each SUMO model's trip "
+                        "fuel against the paper model's, each as the deviation from its own mean "
+                        "over those drivers (no paper counterpart)."))
     return "".join(out)
 
 
@@ -864,6 +736,7 @@ def write_report(out_dir: Path) -> Path:
     name = html.escape(str(res.scenario.get("name", "")))
     page = (f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>ecosumo: {name}'
             f"</title><style>{CSS}</style></head><body><h1>ecosumo report: {name}</h1>"
+            f'<p id="engine"><strong>{html.escape(engine_statement(res))}</strong></p>'
             "<p>Reproduction and extension of Ma &amp; Wang, 'Personalized Driving Behaviors and "
             "Fuel Economy over Realistic Commute Traffic'. Paper numbers from "
             f"data/paper_results.toml.</p><ul>{toc}</ul>{''.join(body)}</body></html>\n")

@@ -194,11 +194,6 @@ def test_sumo_collisions_of_hard_braking_are_kept_as_overlaps(runs):
     assert np.all(traj.emergency_brakings[onsets > 0] > 0)
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "sumo.py adds every collision in libsumo.simulation.getCollisions() (all collisions still "
-    "in progress) whenever getCollidingVehiclesNumber() > 0 (a collision began this step, on "
-    "any edge), so a driver's count depends on the other drivers in the run; counting the ids "
-    "of getCollidingVehiclesIDList() gives the onsets"))
 def test_sumo_collision_count_is_onsets(runs):
     _, traj, _ = runs("hard_brake", 0.1)
     np.testing.assert_array_equal(traj.collisions, collision_onsets(traj.gap_m))

@@ -1,6 +1,7 @@
 """The HTML report on real (small) results folders: every figure, the paper columns, no NaN."""
 
 import dataclasses
+import json
 import math
 import re
 from pathlib import Path
@@ -11,13 +12,17 @@ import pytest
 
 from ecosumo.analysis.kl import kl_divergence
 from ecosumo.errors import InputError
-from ecosumo.report import (NO_PAPER, a_group_fuel, compare_dcor, fmt, load_paper_results,
-                            paper_key, write_report)
+from ecosumo.figures import PARAMETER_SHORT
+from ecosumo.paper import (NO_PAPER, SHORT, compare_dcor, compare_test, fmt, load_paper_results,
+                           paper_key)
+from ecosumo.report import a_group_fuel, emission_compared, write_report
 from ecosumo.scenario import load_scenario
 from ecosumo.study import run_study
 
 ROOT = Path(__file__).resolve().parent.parent
 ENGINE = "fast" if (ROOT / "ecosumo" / "engines" / "fast.py").exists() else "sumo"
+#: [emissions] drivers of the quick study: SUMO's models on drivers 0-14 only, fewer than the 20.
+EMISSION_DRIVERS = 15
 
 QUICK_FIGURES = [
     "fig04_speed_time_week.png", "fig05_speed_distance_week.png", "fig06_traffic_speeds.png",
@@ -38,9 +43,10 @@ def _text(page: str) -> str:
 
 @pytest.fixture(scope="module")
 def quick_dir(tmp_path_factory):
-    """scenarios/quick.toml with 20 training and 20 test drivers (SUMO emission models on)."""
+    """scenarios/quick.toml with 20 training and 20 test drivers (SUMO models on the first 15)."""
     sc = load_scenario(ROOT / "scenarios" / "quick.toml")
     sc = sc.with_overrides(drivers=20, engine=ENGINE, batch_size=20,
+                           emission_drivers=EMISSION_DRIVERS,
                            analysis=dataclasses.replace(sc.analysis, test_drivers=20,
                                                         dcor_resamples=49))
     out = tmp_path_factory.mktemp("quick") / "run"
@@ -86,6 +92,37 @@ def test_paper_columns_and_generated_sentences(quick_report, quick_dir):
     test = pd.read_csv(quick_dir / "tables" / "test.csv")
     assert fmt(test.iloc[0]["kl"]) in text
     assert "ecosumo run " in text and "--drivers 20" in text and "--test-drivers 20" in text
+
+
+def test_the_engine_is_stated_before_the_first_section(quick_report, quick_dir):
+    _, page = quick_report
+    top = _text(page[:page.index("<h2")])  # title, first lines and contents, before any section
+    manifest = json.loads((quick_dir / "manifest.json").read_text())
+    assert manifest["engine"] == ENGINE
+    assert f"Engine: {ENGINE}." in top
+    assert manifest["versions"]["eclipse-sumo"] in top
+    assert '<p id="engine"><strong>' in page
+
+
+def test_emission_comparison_states_how_many_drivers(quick_report, quick_dir):
+    _, page = quick_report
+    text = _text(page)
+    et = pd.read_csv(quick_dir / "tables" / "emissions.csv")
+    drivers = pd.read_parquet(quick_dir / "drivers.parquet")
+    assert f"emissions.drivers = {EMISSION_DRIVERS}" in text
+    assert "<th>n</th>" in page
+    fewer = 0
+    for label, sub in et.groupby("scenario"):
+        traffic, vehicle = label.split("/")
+        kept = drivers[(drivers["traffic"] == traffic) & (drivers["vehicle"] == vehicle)
+                       & drivers["kept"]]
+        n = int((kept["driver"] < EMISSION_DRIVERS).sum())  # the subset's kept drivers
+        assert set(sub["n"]) == {n}, label
+        assert f"{label}: {n} of the {len(kept)} kept drivers compared" in text
+        compared = emission_compared(kept, sub["model"])  # the drivers drawn in the scatter
+        assert len(compared) == n and (compared["driver"] < EMISSION_DRIVERS).all()
+        fewer += n < len(kept)
+    assert fewer == len(set(et["scenario"]))  # the subset is smaller than the kept drivers everywhere
 
 
 def test_no_nan_printed(quick_report):
@@ -153,6 +190,18 @@ def test_compare_dcor_on_the_papers_own_numbers():
     s = compare_dcor(swapped, p_values, 0.05, ours, paper["significant"]["local"])
     assert "Dominant parameter disagrees" in s and "full order differs" in s
     assert NO_PAPER in compare_dcor(ours, p_values, 0.05, None, None)
+
+
+def test_compare_test_on_the_papers_own_numbers():
+    paper = load_paper_results()["test"]["local"]["car"]
+    row = pd.Series({"rmse_l": paper["rmse_l"], "kl": paper["kl"]})
+    s = compare_test("local/accord", row, paper, 30)
+    assert "(×1.00)" in s and "(equal)" in s and "30 equal bins" in s
+    assert "reports its model test only" in compare_test("local/f150", row, None, 30)
+
+
+def test_sentence_short_names_are_the_figures():
+    assert SHORT == PARAMETER_SHORT
 
 
 def test_a_group_fuel_finds_the_cheapest_and_dearest_acceleration():

@@ -139,3 +139,49 @@ def test_resume_refuses_a_different_study(tmp_path):
     other = load_scenario(small_scenario(tmp_path, drivers=6, batch=4, name="o.toml"))
     with pytest.raises(EcosumoError, match="drivers"):
         run_study(other, out, resume=True, progress=False, report=False)
+
+
+def test_fast_and_sumo_engines_give_the_same_study(tmp_path):
+    """The issue's bar is 1e-9 L per driver; the engines are bit-exact, so ask for equality."""
+    runs = {}
+    for engine in ("sumo", "fast"):
+        path = small_scenario(tmp_path, drivers=10, step=0.1, batch=5, engine=engine,
+                              compare="true", name=f"{engine}.toml")
+        out = run_study(load_scenario(path), tmp_path / engine, workers=1, progress=False,
+                        report=False)
+        runs[engine] = pd.read_parquet(out / "drivers.parquet")
+    sumo, fast = runs["sumo"], runs["fast"]
+    assert np.abs(sumo["fuel_l"] - fast["fuel_l"]).max() <= 1e-9
+    pd.testing.assert_frame_equal(sumo, fast, check_exact=True)
+
+
+def test_trip_reducer_matches_direct_integration_for_any_chunking():
+    """Chunked fuel, arrival and distance equal a direct computation on the full arrays."""
+    from ecosumo.batch import traffic_trace
+    from ecosumo.drivers import draw_uniform_drivers
+    from ecosumo.engines import fast
+    from ecosumo.engines.base import EngineConfig, iter_chunks
+    from ecosumo.physics.fuel import trip_fuel_l
+    from ecosumo.reduction import TripReducer
+    from ecosumo.scenario import TABLE1_RANGES
+    from ecosumo.vehicles import get_vehicle
+
+    config = EngineConfig(step_s=0.1)
+    trace = traffic_trace({"name": "udds", "trace": str(ROOT / "data/cycles/udds.csv")}, 0.1)
+    drivers = draw_uniform_drivers(TABLE1_RANGES, np.arange(6), seed=3)
+    traj = fast.simulate(trace, drivers, config)
+    car = get_vehicle("accord_table2")
+    moved = np.diff(traj.position_m, axis=1) != 0
+    arrival = moved.shape[1] - np.argmax(moved[:, ::-1], axis=1)  # last row that moved
+    direct = np.array([trip_fuel_l(traj.speed_m_s[i, 1:arrival[i] + 1],
+                                   traj.accel_m_s2[i, 1:arrival[i] + 1], 0.1, vehicle=car)
+                       for i in range(6)])
+    for chunk_rows in (1, 37, 256, traj.n_steps):
+        red = TripReducer(trace, 6, traj.n_steps, {"car": car})
+        for chunk in iter_chunks(traj, chunk_rows, 0.1):
+            red(chunk)
+        assert np.array_equal(red.arrival_rows(), arrival)
+        # summation order differs from the direct sum: 1e-12 relative is float round-off
+        np.testing.assert_allclose(red.trip_fuel_l("car", 0.1), direct, rtol=1e-12)
+        np.testing.assert_allclose(red.final_pos - red.first_pos,
+                                   traj.position_m[:, -1] - traj.position_m[:, 0], rtol=0)

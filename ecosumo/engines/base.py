@@ -102,6 +102,46 @@ class Trajectories:
         return int(self.time_s.size)
 
 
+@dataclass(frozen=True)
+class Chunk:
+    """Consecutive rows ``start .. stop-1`` of a simulation, handed to a reducer.
+
+    ``time_s``, ``leader_speed_m_s``, ``leader_position_m`` [t]; ``speed_m_s``, ``accel_m_s2``,
+    ``position_m``, ``gap_m`` [N, t] -- the same values as the rows of :func:`simulate`'s
+    :class:`Trajectories` (``accel_m_s2`` of row 0 is 0, later rows use the previous row even
+    across chunks). The arrays are views of buffers that are overwritten by the next chunk:
+    copy whatever must outlive the call.
+    """
+
+    start: int
+    stop: int
+    step_s: float
+    time_s: np.ndarray
+    leader_speed_m_s: np.ndarray
+    leader_position_m: np.ndarray
+    speed_m_s: np.ndarray
+    accel_m_s2: np.ndarray
+    position_m: np.ndarray
+    gap_m: np.ndarray
+    drivers: Drivers
+
+    @property
+    def n_rows(self) -> int:
+        return self.stop - self.start
+
+
+def iter_chunks(traj: Trajectories, chunk_steps: int, step_s: float):
+    """The rows of full trajectories as :class:`Chunk` views, as the streaming engines give them."""
+    for start in range(0, traj.n_steps, chunk_steps):
+        stop = min(start + chunk_steps, traj.n_steps)
+        yield Chunk(start=start, stop=stop, step_s=step_s, time_s=traj.time_s[start:stop],
+                    leader_speed_m_s=traj.leader_speed_m_s[start:stop],
+                    leader_position_m=traj.leader_position_m[start:stop],
+                    speed_m_s=traj.speed_m_s[:, start:stop], accel_m_s2=traj.accel_m_s2[:, start:stop],
+                    position_m=traj.position_m[:, start:stop], gap_m=traj.gap_m[:, start:stop],
+                    drivers=traj.drivers)
+
+
 def leader_schedule(trace: Trace, config: EngineConfig) -> np.ndarray:
     """Leader speed for every row of the simulation [m/s]: the trace, then ``settle_s`` at rest."""
     if not trace.is_uniform or abs(trace.step_s - config.step_s) > 1e-9:

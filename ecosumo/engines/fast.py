@@ -40,8 +40,9 @@ from typing import Callable
 import numpy as np
 
 from ecosumo.engines import _idm_kernel as kernel
-from ecosumo.engines.base import (LEADER_DEPART_POS_M, LEADER_LENGTH_M, Drivers, EngineConfig,
-                                  Trajectories, assemble, follower_depart_pos, leader_schedule)
+from ecosumo.engines.base import (LEADER_DEPART_POS_M, LEADER_LENGTH_M, Chunk, Drivers,
+                                  EngineConfig, Trajectories, assemble, follower_depart_pos,
+                                  leader_schedule)
 from ecosumo.errors import EcosumoError
 from ecosumo.network import EDGE_SPEED_M_S, edge_length_for
 from ecosumo.traces.trace import Trace
@@ -123,34 +124,6 @@ def simulate(trace: Trace, drivers: Drivers, config: EngineConfig = EngineConfig
                     drivers, config, engine=NAME)
     traj.meta["substeps"] = s.iters
     return traj
-
-
-@dataclass(frozen=True)
-class Chunk:
-    """Consecutive rows ``start .. stop-1`` of a simulation, handed to a reducer.
-
-    ``time_s``, ``leader_speed_m_s``, ``leader_position_m`` [t]; ``speed_m_s``, ``accel_m_s2``,
-    ``position_m``, ``gap_m`` [N, t] -- the same values as the rows of :func:`simulate`'s
-    :class:`Trajectories` (``accel_m_s2`` of row 0 is 0, later rows use the previous row even
-    across chunks). The arrays are views of buffers that are overwritten by the next chunk:
-    copy whatever must outlive the call.
-    """
-
-    start: int
-    stop: int
-    step_s: float
-    time_s: np.ndarray
-    leader_speed_m_s: np.ndarray
-    leader_position_m: np.ndarray
-    speed_m_s: np.ndarray
-    accel_m_s2: np.ndarray
-    position_m: np.ndarray
-    gap_m: np.ndarray
-    drivers: Drivers
-
-    @property
-    def n_rows(self) -> int:
-        return self.stop - self.start
 
 
 @dataclass

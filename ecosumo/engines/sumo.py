@@ -129,6 +129,7 @@ def simulate(trace: Trace, drivers: Drivers, config: EngineConfig = EngineConfig
                 vehicle.setSpeedMode(lid, 0)
             get_speed, get_pos, set_speed = vehicle.getSpeed, vehicle.getLanePosition, vehicle.setSpeed
             colliding = libsumo.simulation.getCollidingVehiclesNumber
+            colliding_ids = libsumo.simulation.getCollidingVehiclesIDList
             step = libsumo.simulationStep
             speed[0] = [get_speed(f) for f in followers]
             pos[0] = [get_pos(f) for f in followers]
@@ -141,11 +142,10 @@ def simulate(trace: Trace, drivers: Drivers, config: EngineConfig = EngineConfig
                 speed[k] = [get_speed(f) for f in followers]
                 pos[k] = [get_pos(f) for f in followers]
                 leader_pos[k] = get_pos(leaders[0])
-                if colliding():
-                    for c in libsumo.simulation.getCollisions():
-                        for vid in (c.collider, c.victim):
-                            if vid.startswith("F"):
-                                collisions[int(vid[1:])] += 1
+                if colliding():  # collisions that begin in this step (SUMO reports each once)
+                    for vid in colliding_ids():
+                        if vid.startswith("F"):
+                            collisions[int(vid[1:])] += 1
             check_pos = np.array([get_pos(lid) for lid in leaders])
         finally:
             libsumo.close()
