@@ -48,7 +48,8 @@ def _tree_rss_kb(root: int) -> int:
 def run(scenario: Path, out: Path, *extra: str) -> dict:
     t0 = time.perf_counter()
     proc = subprocess.Popen(ECOSUMO + ["run", str(scenario), "--out", str(out), "--quiet",
-                                       "--no-report", "--workers", "2", *extra])
+                                       "--no-report", "--workers", "2", *extra],
+                            stdout=subprocess.DEVNULL)
     peak_kb = 0
     while proc.poll() is None:
         peak_kb = max(peak_kb, _tree_rss_kb(proc.pid))

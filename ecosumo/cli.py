@@ -25,7 +25,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
             analysis=dataclasses.replace(scenario.analysis, test_drivers=args.test_drivers))
     out = run_study(scenario, args.out, workers=args.workers, resume=args.resume,
                     save_trajectories=args.save_trajectories, progress=not args.quiet,
-                    report=not args.no_report)
+                    report=not args.no_report, scheduler=args.scheduler)
     print(f"results in {out}" + ("" if args.no_report else f"; report: {out / 'report.html'}"))
     return 0
 
@@ -142,6 +142,9 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--test-drivers", type=int, help="size of the eq. (22) test population")
     run.add_argument("--workers", type=int, help="worker processes (default: scenario, else one per core)")
     run.add_argument("--engine", choices=("sumo", "fast"), help="simulation engine (default: scenario)")
+    run.add_argument("--scheduler", metavar="ADDRESS",
+                     help="run the batches on a Dask cluster (tcp://host:8786; shared file system, "
+                     "workers with --nthreads 1)")
     run.add_argument("--save-trajectories", action="store_true",
                      help="also write trajectories/<traffic>.npz with every driver's motion")
     run.add_argument("--resume", action="store_true", help="continue an interrupted run in --out")

@@ -164,8 +164,14 @@ def build_networks(scenario: Scenario, tasks: list[BatchTask] | None = None) -> 
 
 def run_study(scenario: Scenario, out_dir: str | os.PathLike, *, workers: int | None = None,
               resume: bool = False, save_trajectories: bool = False, progress: bool = True,
-              report: bool = True) -> Path:
-    """Run a scenario into ``out_dir`` (finished batches persist; ``resume`` continues)."""
+              report: bool = True, scheduler: str | None = None) -> Path:
+    """Run a scenario into ``out_dir`` (finished batches persist; ``resume`` continues).
+
+    Batches run in ``workers`` local processes (default: the scenario's, else one per core), or
+    on a Dask cluster when ``scheduler`` is its address (``tcp://host:8786``): the cluster's
+    workers must see ``out_dir`` and the data on a shared file system and run one thread each
+    (libsumo holds one simulation per process). Results are the same either way.
+    """
     out_dir = Path(out_dir)
     t0 = time.perf_counter()
     manifest = _prepare(scenario, out_dir, resume, save_trajectories)
@@ -176,7 +182,10 @@ def run_study(scenario: Scenario, out_dir: str | os.PathLike, *, workers: int | 
     manifest["workers"] = n_workers
     bar = _progress(len(tasks), len(tasks) - len(todo), progress, scenario.name)
     try:
-        if n_workers == 1:
+        if scheduler:
+            manifest["workers"] = f"dask: {scheduler}"
+            _run_on_dask(scheduler, todo, bar)
+        elif n_workers == 1:
             for task in todo:
                 run_batch(task)
                 bar.update(1)
@@ -199,7 +208,7 @@ def run_study(scenario: Scenario, out_dir: str | os.PathLike, *, workers: int | 
     t1 = time.perf_counter()
     from ecosumo.analyze import analyze_results
 
-    analyze_results(out_dir, scenario, progress=progress)
+    analyze_results(out_dir, scenario, progress=progress, workers=_worker_count(scenario, workers))
     manifest["timings_s"]["analysis"] = round(time.perf_counter() - t1, 3)
     manifest["status"] = "complete"
     manifest["finished_at"] = time.strftime("%Y-%m-%dT%H:%M:%S")
@@ -212,6 +221,29 @@ def run_study(scenario: Scenario, out_dir: str | os.PathLike, *, workers: int | 
         manifest["timings_s"]["report"] = round(time.perf_counter() - t2, 3)
         _write_json(out_dir / MANIFEST, manifest)
     return out_dir
+
+
+def _run_on_dask(address: str, tasks: list[BatchTask], bar) -> None:
+    try:
+        from dask.distributed import Client, as_completed
+    except ImportError:
+        raise EcosumoError("--scheduler needs Dask: pip install 'ecosumo[dask]'") from None
+    try:
+        client = Client(address, timeout=30)
+    except OSError as exc:
+        raise EcosumoError(f"cannot reach the Dask scheduler at {address}: {exc}") from None
+    with client:
+        threads = client.nthreads()
+        if not threads:
+            raise EcosumoError(f"the Dask cluster at {address} has no workers")
+        if any(n != 1 for n in threads.values()):
+            raise EcosumoError(f"Dask workers at {address} run {sorted(set(threads.values()))} "
+                               "threads; libsumo needs one simulation per process: start them "
+                               "with 'dask worker ADDRESS --nthreads 1 --nworkers N'")
+        futures = client.map(run_batch, tasks, pure=False)
+        for future in as_completed(futures):
+            future.result()  # re-raises a worker's error here
+            bar.update(1)
 
 
 def _progress(total: int, done: int, enabled: bool, name: str):

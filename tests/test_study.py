@@ -185,3 +185,20 @@ def test_trip_reducer_matches_direct_integration_for_any_chunking():
         np.testing.assert_allclose(red.trip_fuel_l("car", 0.1), direct, rtol=1e-12)
         np.testing.assert_allclose(red.final_pos - red.first_pos,
                                    traj.position_m[:, -1] - traj.position_m[:, 0], rtol=0)
+
+
+def test_dask_cluster_gives_the_same_results(tmp_path):
+    """Batches on a real (local, multi-process) Dask cluster equal the local run."""
+    from dask.distributed import LocalCluster
+
+    path = small_scenario(tmp_path, drivers=8, batch=4)
+    local = run_study(load_scenario(path), tmp_path / "local", workers=1, progress=False,
+                      report=False)
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                      dashboard_address=None) as cluster:
+        remote = run_study(load_scenario(path), tmp_path / "dask", progress=False, report=False,
+                           scheduler=cluster.scheduler_address)
+    pd.testing.assert_frame_equal(pd.read_parquet(local / "drivers.parquet"),
+                                  pd.read_parquet(remote / "drivers.parquet"), check_exact=True)
+    manifest = json.loads((remote / "manifest.json").read_text())
+    assert manifest["workers"].startswith("dask")

@@ -311,7 +311,7 @@ def _as_matrix(x, n_cols: int | None, where: str) -> np.ndarray:
 
 def fit_gpr(x, y, *, basis: str = "linear", ard: bool = False, n_restarts: int = 0,
             seed: int = 0, feature_names: Sequence[str] = (),
-            blas_threads: int | None = 1) -> GPRModel:
+            blas_threads: int | None = 1, theta0: np.ndarray | None = None) -> GPRModel:
     """Fit Eqs. (11)-(19) by maximum (profiled) marginal likelihood.
 
     Parameters
@@ -333,6 +333,11 @@ def fit_gpr(x, y, *, basis: str = "linear", ard: bool = False, n_restarts: int =
         Seed of the restart points.
     feature_names : sequence of str
         Optional names of the input columns (kept on the model).
+    theta0 : ndarray, optional
+        First start of the optimisation, log-hyperparameters in standardised units in
+        scikit-learn's layout (``model.kernel.theta`` of an earlier fit on similar data, e.g.
+        the full data set before its cross-validation folds). It only changes where L-BFGS-B
+        starts, so a fold converges in fewer evaluations; default: the fixed start below.
     blas_threads : int or None
         BLAS threads during the fit (``threadpoolctl``). One thread is the default because the
         n x n factorisations at n <= a few thousand are faster single-threaded on a shared
@@ -345,11 +350,11 @@ def fit_gpr(x, y, *, basis: str = "linear", ard: bool = False, n_restarts: int =
     """
     with threadpool_limits(limits=blas_threads, user_api="blas"):
         return _fit_gpr(x, y, basis=basis, ard=ard, n_restarts=n_restarts, seed=seed,
-                        feature_names=feature_names)
+                        feature_names=feature_names, theta0=theta0)
 
 
 def _fit_gpr(x, y, *, basis: str, ard: bool, n_restarts: int, seed: int,
-             feature_names: Sequence[str]) -> GPRModel:
+             feature_names: Sequence[str], theta0: np.ndarray | None = None) -> GPRModel:
     t0 = time.perf_counter()
     x_arr = _as_matrix(x, None, "fit_gpr: x")
     y_arr = np.asarray(y, dtype=float)
@@ -385,11 +390,16 @@ def _fit_gpr(x, y, *, basis: str, ard: bool, n_restarts: int, seed: int,
         return -post.lml, -post.grad
 
     rng = np.random.default_rng(seed)
-    starts = [kernel0.theta] + [rng.uniform(bounds[:, 0], bounds[:, 1])
-                                for _ in range(int(n_restarts))]
+    first = kernel0.theta if theta0 is None else np.clip(np.asarray(theta0, float),
+                                                           bounds[:, 0], bounds[:, 1])
+    if first.shape != kernel0.theta.shape:
+        raise InputError("fit_gpr: theta0", f"shape {first.shape}, the kernel has "
+                         f"{kernel0.theta.shape}", "pass model.kernel.theta of a fit with the "
+                         "same inputs and kernel")
+    starts = [first] + [rng.uniform(bounds[:, 0], bounds[:, 1]) for _ in range(int(n_restarts))]
     best = None
-    for theta0 in starts:
-        res = minimize(objective, theta0, jac=True, method="L-BFGS-B", bounds=bounds)  # Eq. (18)
+    for start in starts:
+        res = minimize(objective, start, jac=True, method="L-BFGS-B", bounds=bounds)  # Eq. (18)
         if best is None or res.fun < best.fun:
             best = res
     kernel = kernel0.clone_with_theta(best.x)
