@@ -15,6 +15,8 @@ PARAMETERS = ("a_m_s2", "b_m_s2", "T_s", "s0_m")
 TRAINING, TEST = 0, 1
 #: Eq. (22): the test population's standard deviation as a fraction of the mid-range mean.
 TEST_RELATIVE_SD = 0.1
+#: Redraws of an out-of-range eq. (22) value before giving up.
+MAX_REDRAWS = 10_000
 
 
 def _streams(seed: int, population: int, ids: np.ndarray):
@@ -33,13 +35,25 @@ def draw_uniform_drivers(ranges: dict, ids: np.ndarray, seed: int) -> Drivers:
 def draw_test_drivers(ranges: dict, ids: np.ndarray, seed: int) -> Drivers:
     """Eq. (22): W_test ~ N(mean, (0.1 mean)^2), mean = the middle of each Table 1 range.
 
-    The paper does not say what happens outside the range. With a 10 % standard deviation the
-    Table 1 range ends lie 8.2 sd (a), 5 sd (b, s0) and 4.3 sd (T) from the mean, so a draw
-    outside the range is rare (about 1 in 60,000 for T); nothing is clipped, the draw is used as
-    is, and every value is positive.
+    The paper does not say what happens outside the realistic range. A draw outside it is
+    drawn again from the same driver's stream (a truncated normal, not a clip, so no driver sits
+    on a range end); with a 10 % standard deviation the range ends lie 8.2 sd (a), 5 sd (b, s0)
+    and 4.3 sd (T) from the mean, so this touches about 2 in 100,000 draws.
     """
     ids = np.asarray(ids, dtype=np.int64)
-    z = np.array([rng.standard_normal(4) for rng in _streams(seed, TEST, ids)]).reshape(-1, 4)
-    mids = np.array([0.5 * (ranges[p][0] + ranges[p][1]) for p in PARAMETERS])
-    w = mids * (1.0 + TEST_RELATIVE_SD * z)
+    lo = np.array([ranges[p][0] for p in PARAMETERS], dtype=float)
+    hi = np.array([ranges[p][1] for p in PARAMETERS], dtype=float)
+    mean = 0.5 * (lo + hi)
+    sd = TEST_RELATIVE_SD * mean
+    w = np.empty((ids.size, 4))
+    for row, rng in enumerate(_streams(seed, TEST, ids)):
+        values = rng.normal(mean, sd)
+        for _ in range(MAX_REDRAWS):
+            bad = (values < lo) | (values > hi)
+            if not bad.any():
+                break
+            values[bad] = rng.normal(mean[bad], sd[bad])
+        else:  # only a range far narrower than 10 % of its mean gets here
+            raise ValueError(f"driver {ids[row]}: no eq. (22) draw inside the ranges {ranges}")
+        w[row] = values
     return Drivers(*(w[:, j] for j in range(4)), driver_id=ids)

@@ -18,7 +18,6 @@ from ecosumo.analysis import (
     dcor_convergence,
     dcor_permutation_pvalue,
     dcor_table,
-    draw_test_drivers,
     feature_matrix,
     fit_gpr,
     fit_quintic,
@@ -335,38 +334,6 @@ def test_gpr_rejects_bad_input():
 
 
 # --- test drivers (Eq. (22)) and KL divergence (Eq. (23)) ------------------------------------------
-
-def test_test_drivers_follow_eq22_and_are_reproducible():
-    drivers = draw_test_drivers(TABLE1_RANGES, 4000, seed=7)
-    assert list(drivers) == list(TABLE1_RANGES)
-    for name, (lo, hi) in TABLE1_RANGES.items():
-        values = drivers[name]
-        mid = 0.5 * (lo + hi)
-        assert values.shape == (4000,)
-        assert np.all((values >= lo) & (values <= hi))  # truncated to the realistic range
-        # Mean: standard error 0.1 mid / sqrt(4000) = 0.0016 mid; 5 SE.
-        assert values.mean() == pytest.approx(mid, rel=0.008)
-        # Sd: relative standard error 1 / sqrt(2 * 4000) = 1.1 %; 5 %.
-        assert values.std() == pytest.approx(0.1 * mid, rel=0.05)
-    again = draw_test_drivers(TABLE1_RANGES, 4000, seed=7)
-    assert all(np.array_equal(drivers[k], again[k]) for k in drivers)
-    # Driver i's stream does not depend on n or on the order of the keys.
-    fewer = draw_test_drivers(dict(reversed(list(TABLE1_RANGES.items()))), 10, seed=7)
-    assert all(np.array_equal(fewer[k], drivers[k][:10]) for k in drivers)
-    other = draw_test_drivers(TABLE1_RANGES, 10, seed=8)
-    assert not np.array_equal(other["accel_m_s2"], drivers["accel_m_s2"][:10])
-
-
-def test_test_drivers_truncation_is_a_resample_not_a_clip():
-    # A range only 1 sd wide on each side: many draws fall outside and must be redrawn.
-    drivers = draw_test_drivers({"x": (0.9, 1.1)}, 2000, seed=1)
-    x = drivers["x"]
-    assert np.all((x >= 0.9) & (x <= 1.1))
-    # Clipping would pile ~16 % of the draws exactly on each end; resampling puts none there.
-    assert np.sum(x == 0.9) + np.sum(x == 1.1) == 0
-    with pytest.raises(InputError):
-        draw_test_drivers({"x": (-1.0, 1.0)}, 5, seed=1)
-
 
 def test_kl_identical_samples_is_zero_and_shift_increases_it():
     rng = np.random.default_rng(24)

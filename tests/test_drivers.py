@@ -34,3 +34,14 @@ def test_test_population_is_eq22():
         assert abs(x.std() / (0.1 * mid) - 1) < 0.05
     train = draw_uniform_drivers(TABLE1_RANGES, np.arange(5), seed=3)
     assert not np.array_equal(train.a_m_s2, d.a_m_s2[:5])
+
+
+def test_test_population_stays_inside_a_narrow_range_by_redrawing():
+    """A range only +-1.5 sd wide: values outside are drawn again (not clipped onto the ends)."""
+    ranges = dict(TABLE1_RANGES, a_m_s2=(1.0, 1.2))  # mid 1.1, sd 0.11
+    d = draw_test_drivers(ranges, np.arange(3000), seed=5)
+    assert d.a_m_s2.min() > 1.0 and d.a_m_s2.max() < 1.2
+    assert not np.isin(d.a_m_s2, [1.0, 1.2]).any()
+    # driver i is the same whatever else is drawn
+    again = draw_test_drivers(ranges, np.arange(100, 110), seed=5)
+    assert np.array_equal(again.a_m_s2, d.a_m_s2[100:110])

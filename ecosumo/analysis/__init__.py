@@ -18,7 +18,7 @@ from ecosumo.analysis.gpr import (
     make_kernel,
     profiled_log_marginal_likelihood,
 )
-from ecosumo.analysis.kl import draw_test_drivers, histogram_pmfs, kl_divergence
+from ecosumo.analysis.kl import histogram_pmfs, kl_divergence
 from ecosumo.analysis.quintic import QuinticFit, fit_quintic, fuel_spread_pct
 
 __all__ = [
@@ -29,7 +29,6 @@ __all__ = [
     "dcor_convergence",
     "dcor_permutation_pvalue",
     "dcor_table",
-    "draw_test_drivers",
     "feature_matrix",
     "fit_gpr",
     "fit_quintic",

@@ -1,20 +1,7 @@
-"""The model test of Sec. III D: test drivers, Eq. (22), and the KL divergence, Eq. (23).
+"""The model test of Sec. III D: the KL divergence of Eq. (23).
 
-Test drivers
-------------
-Eq. (22) draws each parameter from N(mid, (0.1 mid)^2), mid = midpoint of its realistic range
-(Table 1). The paper does not say what happens outside the range. We *resample* (not clip) every
-draw outside [lo, hi], i.e. draw from the normal truncated to the realistic range: clipping would
-put point masses on the range ends, while truncation keeps the density shape, keeps every test
-driver inside the domain the GPR was trained on (no extrapolation) and guarantees physical
-positivity (all lower ends are > 0). For Table 1 the range ends are 4.3 to 8.2 standard deviations
-from the mean, so truncation removes at most ~2e-5 of the probability mass (time headway) and the
-distribution is Eq. (22)'s for all practical purposes. With ``within_range=False`` only draws
-<= 0 are resampled (positivity; mean / sd = 10, so this practically never happens).
-
-Randomness follows the package rule: ``SeedSequence(seed).spawn(n)`` gives driver i its own stream,
-so driver i's parameters do not depend on n; the parameters of a driver are drawn in sorted-name
-order. Use a different seed from the training drivers'.
+The eq. (22) test drivers themselves are drawn with the study's other drivers, one stream per
+driver, in :func:`ecosumo.drivers.draw_test_drivers` (a normal truncated to the Table 1 range).
 
 KL divergence
 -------------
@@ -29,79 +16,12 @@ the result.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-
 import numpy as np
 
 from ecosumo.errors import InputError
 
-#: Eq. (22): the standard deviation is 10 % of the mean.
-REL_STD_PAPER = 0.1
 #: Added to every bin count of both samples before normalising (Jeffreys prior).
 PSEUDOCOUNT_DEFAULT = 0.5
-#: Give up resampling a driver after this many rejected draws (only a nonsensical range gets here).
-MAX_REDRAWS = 10_000
-
-
-def draw_test_drivers(ranges: Mapping[str, tuple[float, float]], n: int, seed: int, *,
-                      rel_std: float = REL_STD_PAPER,
-                      within_range: bool = True) -> dict[str, np.ndarray]:
-    """Eq. (22): test-driver parameters from N(mid, (rel_std * mid)^2), mid = range midpoint.
-
-    Parameters
-    ----------
-    ranges : mapping of str to (lo, hi)
-        Realistic range of each parameter (Table 1), lo > 0, in its SI unit.
-    n : int
-        Number of test drivers.
-    seed : int
-        Root seed; driver i uses child i of ``SeedSequence(seed)``.
-    rel_std : float
-        Standard deviation as a fraction of the mean (0.1 in Eq. (22)).
-    within_range : bool
-        Resample draws outside [lo, hi] (default, see module docstring); if False, resample only
-        draws <= 0.
-
-    Returns
-    -------
-    dict of str to ndarray, shape (n,)
-        Parameter values per driver, keys in the order of ``ranges``.
-    """
-    if int(n) < 1:
-        raise InputError("draw_test_drivers: n", f"got {n}", "ask for at least one driver")
-    if not rel_std > 0:
-        raise InputError("draw_test_drivers: rel_std", f"got {rel_std}", "use a positive fraction")
-    names = sorted(ranges)
-    lo = np.empty(len(names))
-    hi = np.empty(len(names))
-    for j, name in enumerate(names):
-        try:
-            lo[j], hi[j] = (float(v) for v in ranges[name])
-        except (TypeError, ValueError):
-            raise InputError(f"draw_test_drivers: ranges[{name!r}]", f"got {ranges[name]!r}",
-                             "give a (lo, hi) pair of numbers") from None
-        if not 0 < lo[j] < hi[j]:
-            raise InputError(f"draw_test_drivers: ranges[{name!r}]", f"({lo[j]}, {hi[j]})",
-                             "need 0 < lo < hi (parameters are positive physical quantities)")
-    mean = 0.5 * (lo + hi)  # Eq. (22): mean = average of the realistic range
-    std = rel_std * mean  # Eq. (22): sd = 10 % of the mean
-    accept_lo = lo if within_range else np.zeros_like(lo)
-    accept_hi = hi if within_range else np.full_like(hi, np.inf)
-    out = np.empty((int(n), len(names)))
-    for i, child in enumerate(np.random.SeedSequence(int(seed)).spawn(int(n))):
-        rng = np.random.default_rng(child)
-        values = rng.normal(mean, std)
-        for _ in range(MAX_REDRAWS):
-            bad = (values < accept_lo) | (values > accept_hi) | (values <= 0)
-            if not bad.any():
-                break
-            values[bad] = rng.normal(mean[bad], std[bad])
-        else:
-            raise InputError("draw_test_drivers", f"driver {i}: could not draw inside the ranges",
-                             "check the ranges and rel_std")
-        out[i] = values
-    by_name = {name: out[:, j] for j, name in enumerate(names)}
-    return {name: by_name[name] for name in ranges}
 
 
 def histogram_pmfs(p_samples, q_samples, *, bins: int | str | np.ndarray = "fd",
