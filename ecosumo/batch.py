@@ -47,6 +47,20 @@ class BatchTask:
         return batch_path(Path(self.out_dir), self.group, self.traffic["name"], self.index)
 
 
+def batch_done(task: BatchTask) -> bool:
+    """A batch is finished when its Parquet file and every companion file exist.
+
+    ``run_batch`` writes the companions first and the Parquet file last (atomically), so a kill
+    never leaves a Parquet file without them; a copied or hand-pruned folder might.
+    """
+    files = [task.path]
+    if task.group == "train":
+        files.append(task.path.with_suffix(".envelope.npz"))
+        if task.save_trajectories:
+            files.append(task.path.with_suffix(".traj.npz"))
+    return all(f.exists() for f in files)
+
+
 def batch_path(out_dir: Path, group: str, traffic: str, index: int) -> Path:
     return out_dir / "batches" / group / traffic / f"b{index:05d}.parquet"
 

@@ -17,6 +17,10 @@ def _cmd_run(args: argparse.Namespace) -> int:
     scenario = load_scenario(args.scenario).with_overrides(drivers=args.drivers, engine=args.engine)
     if args.drivers is not None and args.drivers < 2:
         raise EcosumoError(f"--drivers must be at least 2, got {args.drivers}")
+    if args.workers is not None and args.workers < 0:
+        raise EcosumoError(f"--workers must be 0 (one per core) or more, got {args.workers}")
+    if args.test_drivers is not None and args.test_drivers < 0:
+        raise EcosumoError(f"--test-drivers must be 0 (no test set) or more, got {args.test_drivers}")
     if args.no_emissions:
         scenario = scenario.with_overrides(compare_emissions=False)
     if args.test_drivers is not None:
@@ -140,7 +144,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--out", required=True, help="results folder")
     run.add_argument("--drivers", type=int, help="number of drivers (overrides the scenario)")
     run.add_argument("--test-drivers", type=int, help="size of the eq. (22) test population")
-    run.add_argument("--workers", type=int, help="worker processes (default: scenario, else one per core)")
+    run.add_argument("--workers", type=int, help="worker processes (default: the scenario's; 0: one per core)")
     run.add_argument("--engine", choices=("sumo", "fast"), help="simulation engine (default: scenario)")
     run.add_argument("--scheduler", metavar="ADDRESS",
                      help="run the batches on a Dask cluster (tcp://host:8786; shared file system, "

@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from ecosumo.engines.base import Drivers
+from ecosumo.errors import EcosumoError
 
 PARAMETERS = ("a_m_s2", "b_m_s2", "T_s", "s0_m")
 #: Population keys of the spawn streams.
@@ -54,6 +55,7 @@ def draw_test_drivers(ranges: dict, ids: np.ndarray, seed: int) -> Drivers:
                 break
             values[bad] = rng.normal(mean[bad], sd[bad])
         else:  # only a range far narrower than 10 % of its mean gets here
-            raise ValueError(f"driver {ids[row]}: no eq. (22) draw inside the ranges {ranges}")
+            raise EcosumoError(f"driver {ids[row]}: no eq. (22) draw inside drivers.ranges "
+                               f"{ranges}; widen the ranges")
         w[row] = values
     return Drivers(*(w[:, j] for j in range(4)), driver_id=ids)

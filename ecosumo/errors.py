@@ -16,3 +16,8 @@ class InputError(EcosumoError):
         self.where = where
         self.problem = problem
         self.fix = fix
+
+    def __reduce__(self):
+        # Rebuilt from its parts when it crosses from a worker process to the parent
+        # (multiprocessing, Dask); the default would call __init__ with the message alone.
+        return (type(self), (self.where, self.problem, self.fix))

@@ -25,13 +25,14 @@ def apply_requirement(df: pd.DataFrame, scenario) -> pd.DataFrame:
         sel = (df["traffic"] == spec.name).to_numpy()
         if not sel.any():
             continue
-        trace = traffic_trace({"name": spec.name, "trace": str(spec.trace), "trip": spec.trip,
-                               "date": spec.date, "period": spec.period}, scenario.step_s)
+        trace = traffic_trace(spec.as_dict(), scenario.step_s)
         ref_d = trace.total_distance_m
+        # the leader moves in row k when its speed there is > 0 (x_k = x_{k-1} + v_k dt): its
+        # last movement, by the followers' arrival rule, is the last such row
         moving = np.nonzero(trace.speed_m_s > 0)[0]
-        ref_t = (moving[-1] + 1) * scenario.step_s if moving.size else trace.duration_s
+        ref_t = moving[-1] * scenario.step_s
         sub = df.loc[sel]
-        dev = (sub["distance_m"] - ref_d).abs() / ref_d * 100.0
+        dev = (sub["distance_m"] - ref_d).abs() / ref_d * 100.0  # ref_d > 0: scenario checks it
         excess = (sub["travel_time_s"] - ref_t) / ref_t * 100.0
         r = np.full(sel.sum(), "", dtype=object)
         r[(dev > scenario.max_distance_deviation_pct).to_numpy()] = (

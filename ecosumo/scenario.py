@@ -10,16 +10,18 @@ from __future__ import annotations
 
 import dataclasses
 import os
+import re
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from ecosumo.drivers import PARAMETERS
+from ecosumo.engines.base import EngineConfig
 from ecosumo.errors import InputError
 
 #: Table 1 of the paper: the realistic range of each IDM parameter.
 TABLE1_RANGES = {"a_m_s2": (0.2, 2.0), "b_m_s2": (1.0, 3.0), "T_s": (0.8, 2.0), "s0_m": (1.0, 3.0)}
-PARAMETERS = tuple(TABLE1_RANGES)
 ENGINES = ("sumo", "fast")
 
 
@@ -33,6 +35,11 @@ class TrafficSpec:
     date: str | None = None
     period: str | None = None
     kind: str = ""  # free label, e.g. "local" or "highway" (the report groups by it)
+
+    def as_dict(self) -> dict:
+        """The picklable form batches carry (and ``batch.traffic_trace`` reads)."""
+        return {"name": self.name, "trace": str(self.trace), "trip": self.trip,
+                "date": self.date, "period": self.period, "kind": self.kind}
 
 
 @dataclass(frozen=True)
@@ -57,9 +64,9 @@ class Scenario:
     traffic: tuple[TrafficSpec, ...]
     vehicles: tuple[str, ...]
     engine: str = "sumo"
-    step_s: float = 0.1
-    v0_m_s: float = 38.0
-    settle_s: float = 60.0
+    step_s: float = EngineConfig.step_s
+    v0_m_s: float = EngineConfig.v0_m_s
+    settle_s: float = EngineConfig.settle_s
     batch_size: int = 250
     workers: int = 0  # 0: one per core
     ranges: dict = field(default_factory=lambda: dict(TABLE1_RANGES))
@@ -106,7 +113,10 @@ def _check_type(where: str, key: str, value: Any, want: type) -> Any:
     return value
 
 
-def _table(where: str, name: str, data: dict, allowed: dict) -> dict:
+def _table(where: str, name: str, data: Any, allowed: dict) -> dict:
+    if not isinstance(data, dict):
+        raise InputError(where, f"[{name}] must be a table, got {data!r}",
+                         f"write it as a [{name}] section with keys {', '.join(sorted(allowed))}")
     out = {}
     for key, value in data.items():
         if key not in allowed:
@@ -116,11 +126,25 @@ def _table(where: str, name: str, data: dict, allowed: dict) -> dict:
     return out
 
 
-def load_scenario(path: str | os.PathLike) -> Scenario:
-    """Read and validate a scenario TOML file."""
+def _check(where: str, ok: bool, key: str, value: Any, want: str) -> None:
+    if not ok:
+        raise InputError(where, f"{key} = {value!r} is out of range", want)
+
+
+#: Traffic names become folder and file names: letters, digits, '_', '-', '.' (no '..').
+_NAME = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.-]*$")
+
+
+def load_scenario(path: str | os.PathLike, *, check_traces: bool = True) -> Scenario:
+    """Read and validate a scenario TOML file.
+
+    With ``check_traces`` every traffic's trace is read and its trip selected, so a bad path,
+    date, period or trip number (or a trace that never moves) is reported here, naming the
+    ``[[traffic]]`` entry, before anything is simulated.
+    """
     path = Path(path)
     where = str(path)
-    if not path.exists():
+    if not path.is_file():
         raise InputError(where, "scenario file not found", "give a path to a scenarios/*.toml file")
     try:
         raw = tomllib.loads(path.read_text())
@@ -135,60 +159,94 @@ def load_scenario(path: str | os.PathLike) -> Scenario:
     for key in ("name", "seed", "drivers", "vehicles"):
         if key not in study:
             raise InputError(where, f"missing key study.{key}")
-    if study["drivers"] < 2:
-        raise InputError(where, f"study.drivers must be at least 2, got {study['drivers']}")
+    _check(where, study["drivers"] >= 2, "study.drivers", study["drivers"], "use at least 2 drivers")
+    _check(where, study["seed"] >= 0, "study.seed", study["seed"], "use a non-negative integer")
     if study.get("engine", "sumo") not in ENGINES:
         raise InputError(where, f"study.engine {study['engine']!r} unknown", f"use one of {', '.join(ENGINES)}")
     for key in ("step_s", "v0_m_s", "batch_size"):
-        if key in study and study[key] <= 0:
-            raise InputError(where, f"study.{key} must be positive, got {study[key]}")
-    if study.get("settle_s", 0.0) < 0 or study.get("workers", 0) < 0:
-        raise InputError(where, "study.settle_s and study.workers must not be negative")
-    vehicles = tuple(_check_type(where, "study.vehicles[]", v, str) for v in study.pop("vehicles"))
+        if key in study:
+            _check(where, study[key] > 0, f"study.{key}", study[key], "use a positive value")
+    if "step_s" in study:
+        ms = study["step_s"] * 1000.0
+        _check(where, abs(ms - round(ms)) < 1e-9, "study.step_s", study["step_s"],
+               "SUMO steps in whole milliseconds: use e.g. 0.1, 0.25 or 1.0")
+    for key in ("settle_s", "workers"):
+        if key in study:
+            _check(where, study[key] >= 0, f"study.{key}", study[key], "use a value >= 0")
+    vehicles = study.pop("vehicles")
+    if not isinstance(vehicles, list):
+        raise InputError(where, f"study.vehicles must be a list, got {vehicles!r}",
+                         'write e.g. vehicles = ["accord_table2"]')
+    vehicles = tuple(_check_type(where, "study.vehicles[]", v, str) for v in vehicles)
     if not vehicles:
         raise InputError(where, "study.vehicles is empty", "name vehicles from data/vehicles.toml")
+    if len(set(vehicles)) != len(vehicles):
+        raise InputError(where, f"study.vehicles names a vehicle twice: {list(vehicles)}",
+                         "list each vehicle once")
     _check_vehicles(where, vehicles)
 
+    drivers_raw = raw.get("drivers", {})
+    if not isinstance(drivers_raw, dict):
+        raise InputError(where, f"[drivers] must be a table, got {drivers_raw!r}",
+                         "write [drivers.ranges] with a_m_s2 = [low, high] etc.")
+    for key in drivers_raw:
+        if key != "ranges":
+            raise InputError(where, f"unknown key drivers.{key}", "only [drivers.ranges] is read")
+    ranges_raw = drivers_raw.get("ranges", {})
+    if not isinstance(ranges_raw, dict):
+        raise InputError(where, f"drivers.ranges must be a table, got {ranges_raw!r}",
+                         "write [drivers.ranges] with a_m_s2 = [low, high] etc.")
     ranges = dict(TABLE1_RANGES)
-    for key, value in raw.get("drivers", {}).get("ranges", {}).items():
+    for key, value in ranges_raw.items():
         if key not in TABLE1_RANGES:
             raise InputError(where, f"unknown key drivers.ranges.{key}", f"valid: {', '.join(PARAMETERS)}")
         if (not isinstance(value, list) or len(value) != 2
-                or not all(isinstance(v, (int, float)) for v in value)):
+                or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)):
             raise InputError(where, f"drivers.ranges.{key} must be [low, high], got {value!r}")
         lo, hi = map(float, value)
         if not 0 < lo < hi:
             raise InputError(where, f"drivers.ranges.{key} = [{lo}, {hi}] is inverted or not positive",
                              "write [low, high] with 0 < low < high")
         ranges[key] = (lo, hi)
-    for key in raw.get("drivers", {}):
-        if key != "ranges":
-            raise InputError(where, f"unknown key drivers.{key}", "only [drivers.ranges] is read")
 
-    if not raw.get("traffic"):
+    traffic_raw = raw.get("traffic")
+    if not traffic_raw:
         raise InputError(where, "no [[traffic]] tables", "add at least one [[traffic]] with name and trace")
+    if not isinstance(traffic_raw, list):
+        raise InputError(where, "traffic must be an array of tables",
+                         "write each traffic as [[traffic]] (double brackets)")
+    step_s = study.get("step_s", Scenario.step_s)
     traffic = []
-    for i, t in enumerate(raw["traffic"]):
+    for i, t in enumerate(traffic_raw):
         t = _table(where, f"traffic[{i}]", t, _TRAFFIC_KEYS)
         if "name" not in t or "trace" not in t:
             raise InputError(where, f"traffic[{i}] needs keys name and trace")
+        if not _NAME.match(t["name"]) or ".." in t["name"]:
+            raise InputError(where, f"traffic[{i}].name {t['name']!r} cannot name a results folder",
+                             "use letters, digits, '_', '-' and '.'")
         trace = (path.parent / t["trace"]).resolve()
         if not trace.exists():
             raise InputError(where, f"traffic[{i}].trace: {trace} does not exist",
                              "paths are relative to the scenario file")
-        traffic.append(TrafficSpec(name=t["name"], trace=trace, trip=t.get("trip"),
-                                   date=t.get("date"), period=t.get("period"), kind=t.get("kind", "")))
+        spec = TrafficSpec(name=t["name"], trace=trace, trip=t.get("trip"), date=t.get("date"),
+                           period=t.get("period"), kind=t.get("kind", ""))
+        if check_traces:
+            _check_trace(where, i, spec, step_s)
+        traffic.append(spec)
     names = [t.name for t in traffic]
     if len(set(names)) != len(names):
         raise InputError(where, f"traffic names must be unique, got {names}")
 
     req = _table(where, "requirement", raw.get("requirement", {}), _REQ_KEYS)
+    for key, value in req.items():
+        _check(where, value >= 0, f"requirement.{key}", value, "use a tolerance >= 0 [%]")
     analysis = AnalysisSpec(**_table(where, "analysis", raw.get("analysis", {}), _ANALYSIS_KEYS))
-    if analysis.gpr_basis not in ("none", "constant", "linear"):
-        raise InputError(where, f"analysis.gpr_basis {analysis.gpr_basis!r} unknown",
-                         "use none, constant or linear")
+    _check_analysis(where, analysis)
 
     emissions = raw.get("emissions", {})
+    if not isinstance(emissions, dict):
+        raise InputError(where, f"[emissions] must be a table, got {emissions!r}",
+                         "write [emissions] with compare = true/false")
     compare = True
     emission_drivers = 0
     classes: dict[str, tuple[str, ...]] = {}
@@ -197,9 +255,7 @@ def load_scenario(path: str | os.PathLike) -> Scenario:
             compare = _check_type(where, "emissions.compare", value, bool)
         elif key == "drivers":
             emission_drivers = _check_type(where, "emissions.drivers", value, int)
-            if emission_drivers < 0:
-                raise InputError(where, f"emissions.drivers must be >= 0, got {value}",
-                                 "0 compares every driver")
+            _check(where, emission_drivers >= 0, "emissions.drivers", value, "0 compares every driver")
         elif key == "classes":
             if not isinstance(value, dict):
                 raise InputError(where, "emissions.classes must be a table vehicle = [classes]")
@@ -207,6 +263,9 @@ def load_scenario(path: str | os.PathLike) -> Scenario:
                 if veh not in vehicles:
                     raise InputError(where, f"emissions.classes.{veh}: not a vehicle of this study",
                                      f"study.vehicles is {list(vehicles)}")
+                if not isinstance(cls, list):
+                    raise InputError(where, f"emissions.classes.{veh} must be a list, got {cls!r}",
+                                     'write e.g. ["HBEFA4/PC_petrol_Euro-4"]')
                 cls = tuple(_check_type(where, f"emissions.classes.{veh}[]", c, str) for c in cls)
                 _check_classes(where, f"emissions.classes.{veh}", cls)
                 classes[veh] = cls
@@ -215,8 +274,38 @@ def load_scenario(path: str | os.PathLike) -> Scenario:
                              "valid keys: compare, drivers, classes")
     return Scenario(path=path.resolve(), traffic=tuple(traffic), vehicles=vehicles, ranges=ranges,
                     emission_classes=classes, compare_emissions=compare, analysis=analysis,
-                    emission_drivers=emission_drivers,
-                    **study, **req)
+                    emission_drivers=emission_drivers, **study, **req)
+
+
+def _check_analysis(where: str, a: AnalysisSpec) -> None:
+    _check(where, a.gpr_basis in ("none", "constant", "linear"), "analysis.gpr_basis",
+           a.gpr_basis, "use none, constant or linear")
+    _check(where, a.gpr_kernel in ("isotropic", "ard"), "analysis.gpr_kernel", a.gpr_kernel,
+           "use isotropic (eq. 16, one length scale) or ard (one per input)")
+    _check(where, a.dcor_resamples >= 1, "analysis.dcor_resamples", a.dcor_resamples,
+           "use at least 19 (the smallest p-value is 1 / (resamples + 1))")
+    _check(where, a.gpr_folds >= 2, "analysis.gpr_folds", a.gpr_folds, "use at least 2 folds")
+    _check(where, a.gpr_max_train >= 10, "analysis.gpr_max_train", a.gpr_max_train,
+           "use at least 10 drivers")
+    _check(where, a.test_drivers >= 0, "analysis.test_drivers", a.test_drivers, "use 0 or more")
+    _check(where, a.kl_bins >= 1, "analysis.kl_bins", a.kl_bins, "use at least 1 bin")
+    _check(where, 0 < a.alpha < 1, "analysis.alpha", a.alpha, "use a level between 0 and 1")
+    _check(where, a.convergence_points >= 1, "analysis.convergence_points",
+           a.convergence_points, "use at least 1")
+
+
+def _check_trace(where: str, i: int, spec: TrafficSpec, step_s: float) -> None:
+    """Read the traffic's trace now, so a bad selection fails at load, naming the entry."""
+    from ecosumo.batch import traffic_trace
+
+    try:
+        trace = traffic_trace(spec.as_dict(), step_s)
+    except InputError as exc:
+        raise InputError(where, f"traffic[{i}] ({spec.name}): {exc}",
+                         "check its trace, date, period and trip keys") from None
+    if trace.total_distance_m <= 0.0:
+        raise InputError(where, f"traffic[{i}] ({spec.name}): the trace never moves "
+                         f"({trace.source or spec.trace}: distance 0 m)", "give a trace with motion")
 
 
 def _check_vehicles(where: str, vehicles: tuple[str, ...]) -> None:

@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ecosumo.batch import BatchTask, emission_subset, run_batch, traffic_trace
+from ecosumo.batch import BatchTask, batch_done, emission_subset, run_batch, traffic_trace
 from ecosumo.engines.base import EngineConfig
 from ecosumo.errors import EcosumoError
 from ecosumo.scenario import Scenario
@@ -58,8 +58,7 @@ def plan_batches(scenario: Scenario, out_dir: Path, *, save_trajectories: bool =
     tasks = []
     for group, n_total in groups:
         for spec in scenario.traffic:
-            traffic = {"name": spec.name, "trace": str(spec.trace), "trip": spec.trip,
-                       "date": spec.date, "period": spec.period, "kind": spec.kind}
+            traffic = spec.as_dict()
             for index, first in enumerate(range(0, n_total, size)):
                 tasks.append(BatchTask(
                     out_dir=str(out_dir), traffic=traffic, group=group, index=index,
@@ -86,10 +85,16 @@ def versions() -> dict:
 
 
 def _identity(scenario: Scenario, save_trajectories: bool) -> dict:
-    """What must match for --resume to continue a run (anything else is a different study)."""
+    """What must match for --resume to continue a run: everything that decides the batches.
+
+    The statistics settings ([analysis], except the size of the test population) are left out:
+    they only act after the simulation, so a run can resume with them changed (the manifest
+    records the settings of the last run).
+    """
     d = scenario.to_dict()
-    d.pop("path", None)
-    d.pop("workers", None)  # the worker count never changes results
+    for key in ("path", "workers", "analysis", "name"):
+        d.pop(key, None)  # the worker count never changes results
+    d["test_drivers"] = scenario.analysis.test_drivers
     d["save_trajectories"] = save_trajectories
     return d
 
@@ -102,6 +107,8 @@ def _write_json(path: Path, data: dict) -> None:
 
 def _prepare(scenario: Scenario, out_dir: Path, resume: bool, save_trajectories: bool) -> dict:
     manifest_path = out_dir / MANIFEST
+    if out_dir.exists() and not out_dir.is_dir():
+        raise EcosumoError(f"--out {out_dir} is a file, not a folder: choose another --out")
     identity = _identity(scenario, save_trajectories)
     if manifest_path.exists():
         old = json.loads(manifest_path.read_text())
@@ -114,6 +121,7 @@ def _prepare(scenario: Scenario, out_dir: Path, resume: bool, save_trajectories:
                                f"{', '.join(changed)}): --resume needs the same scenario, seed, "
                                "engine and driver count")
         manifest = old
+        manifest["scenario"] = scenario.to_dict()
         manifest.setdefault("resumed_at", []).append(time.strftime("%Y-%m-%dT%H:%M:%S"))
     else:
         manifest = {"scenario": scenario.to_dict(), "identity": identity, "seed": scenario.seed,
@@ -176,11 +184,13 @@ def run_study(scenario: Scenario, out_dir: str | os.PathLike, *, workers: int | 
     t0 = time.perf_counter()
     manifest = _prepare(scenario, out_dir, resume, save_trajectories)
     tasks = plan_batches(scenario, out_dir, save_trajectories=save_trajectories)
-    todo = [t for t in tasks if not t.path.exists()]
+    todo = [t for t in tasks if not batch_done(t)]
     build_networks(scenario, todo)
     n_workers = min(_worker_count(scenario, workers), max(1, len(todo)))
     manifest["workers"] = n_workers
     bar = _progress(len(tasks), len(tasks) - len(todo), progress, scenario.name)
+    for task in todo:  # a batch with a missing companion file is redone as a whole
+        task.path.unlink(missing_ok=True)
     try:
         if scheduler:
             manifest["workers"] = f"dask: {scheduler}"
@@ -196,7 +206,7 @@ def run_study(scenario: Scenario, out_dir: str | os.PathLike, *, workers: int | 
                     bar.update(1)
     except KeyboardInterrupt:
         bar.close()
-        done = sum(t.path.exists() for t in tasks)
+        done = sum(batch_done(t) for t in tasks)
         manifest["status"] = "interrupted"
         _write_json(out_dir / MANIFEST, manifest)
         raise EcosumoError(f"interrupted: {done} of {len(tasks)} batches are saved in {out_dir}; "
@@ -281,7 +291,7 @@ def collect(scenario: Scenario, out_dir: Path, tasks: list[BatchTask]) -> None:
 
 
 def merge_envelopes(parts: list[Path], out: Path) -> None:
-    loaded = [np.load(p) for p in parts]
+    loaded = [dict(np.load(p)) for p in parts]
     first = loaded[0]
     n = sum(int(x["n"]) for x in loaded)
     v_sum = sum(x["v_sum"] for x in loaded)
@@ -297,7 +307,7 @@ def merge_envelopes(parts: list[Path], out: Path) -> None:
 
 
 def merge_trajectories(parts: list[Path], out: Path) -> None:
-    loaded = [np.load(p) for p in parts]
+    loaded = [dict(np.load(p)) for p in parts]
     per_driver = ("speed_m_s", "position_m", "gap_m", "a_m_s2", "b_m_s2", "T_s", "s0_m", "driver")
     arrays = {k: loaded[0][k] for k in ("time_s", "leader_speed_m_s", "leader_position_m")}
     arrays.update({k: np.concatenate([x[k] for x in loaded]) for k in per_driver})

@@ -71,6 +71,17 @@ def test_minimal_scenario_loads(tmp_path):
     ("\n[emissions]\nclasses.accord_table2 = [\"HBEFA9/nothing\"]\n", {}, "HBEFA4/PC_petrol_Euro-4"),
     ("\n[analysis]\ngpr_basis = \"cubic\"\n", {}, "analysis.gpr_basis"),
     ("", {"engine": "engine"} | {"seed = 1": "seed = 1\nengine = \"warp\""}, "study.engine"),
+    ("", {"\"accord_table2\"]": "\"accord_table2\", \"accord_table2\"]"}, "twice"),
+    ("", {"seed = 1": "seed = -1"}, "study.seed"),
+    ("", {"seed = 1": "seed = 1\nstep_s = 0.1234"}, "whole milliseconds"),
+    ("", {"name = \"udds\"": "name = \"../up\""}, "traffic[0].name"),
+    ("", {"[[traffic]]": "[traffic]"}, "traffic"),
+    ("\n[drivers]\nranges = 5\n", {}, "drivers.ranges must be a table"),
+    ("\n[requirement]\nmax_distance_deviation_pct = -1\n", {}, "requirement.max_distance"),
+    ("\n[analysis]\nkl_bins = 0\n", {}, "analysis.kl_bins"),
+    ("\n[analysis]\ngpr_folds = 1\n", {}, "analysis.gpr_folds"),
+    ("\n[analysis]\ngpr_kernel = \"nonsense\"\n", {}, "analysis.gpr_kernel"),
+    ("\n[emissions]\nclasses.accord_table2 = \"HBEFA3/PC_G_EU4\"\n", {}, "must be a list"),
 ])
 def test_bad_scenarios_name_the_key(tmp_path, extra, subs, needle):
     path = _good(tmp_path, extra, **subs)
@@ -91,3 +102,27 @@ def test_cli_reports_bad_scenario_without_traceback(tmp_path, capsys):
     err = capsys.readouterr().err
     assert code != 0
     assert "drivers.ranges.T_s" in err and "Traceback" not in err
+
+
+def test_trip_selection_is_checked_at_load_naming_the_entry(tmp_path):
+    cmap = ROOT / "data" / "commutes" / "cmap_4107032_1"
+    text = GOOD.format(udds=cmap) + 'date = "2007-05-26"\nperiod = "morning"\n'
+    with pytest.raises(InputError) as info:
+        load_scenario(_write(tmp_path, text))
+    assert "traffic[0] (udds)" in str(info.value) and "2007-05-26" in str(info.value)
+
+
+def test_a_trace_that_never_moves_is_refused(tmp_path):
+    still = tmp_path / "still.csv"
+    still.write_text("time_s,speed_mps\n0,0\n1,0\n2,0\n3,0\n")
+    with pytest.raises(InputError, match="never moves"):
+        load_scenario(_write(tmp_path, GOOD.format(udds=still)))
+
+
+def test_input_errors_survive_pickling():
+    """Errors raised in worker processes reach the parent intact (multiprocessing, Dask)."""
+    import pickle
+
+    err = InputError("file.csv", "line 3: speed is NaN", "fix the file")
+    back = pickle.loads(pickle.dumps(err))
+    assert type(back) is InputError and str(back) == str(err) and back.fix == "fix the file"

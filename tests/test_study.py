@@ -202,3 +202,31 @@ def test_dask_cluster_gives_the_same_results(tmp_path):
                                   pd.read_parquet(remote / "drivers.parquet"), check_exact=True)
     manifest = json.loads((remote / "manifest.json").read_text())
     assert manifest["workers"].startswith("dask")
+
+
+def test_resume_redoes_a_batch_with_a_missing_companion_and_allows_new_statistics(tmp_path):
+    import shutil
+
+    path = small_scenario(tmp_path, drivers=12, batch=6)
+    reference = run_study(load_scenario(path), tmp_path / "ref", workers=1, progress=False,
+                          report=False)
+    copy = tmp_path / "copy"
+    shutil.copytree(reference, copy)
+    (copy / "batches" / "train" / "udds" / "b00000.envelope.npz").unlink()
+    changed = small_scenario(tmp_path, drivers=12, batch=6, name="changed.toml")
+    changed.write_text(changed.read_text().replace("dcor_resamples = 49", "dcor_resamples = 99"))
+    run_study(load_scenario(changed), copy, resume=True, workers=1, progress=False, report=False)
+    pd.testing.assert_frame_equal(pd.read_parquet(reference / "drivers.parquet"),
+                                  pd.read_parquet(copy / "drivers.parquet"), check_exact=True)
+    dcor = pd.read_csv(copy / "tables" / "dcor.csv")
+    assert (dcor["num_resamples"] == 99).all()
+
+
+def test_out_that_is_a_file_is_refused(tmp_path):
+    from ecosumo.errors import EcosumoError
+
+    afile = tmp_path / "afile"
+    afile.write_text("x")
+    with pytest.raises(EcosumoError, match="is a file"):
+        run_study(load_scenario(small_scenario(tmp_path, drivers=4)), afile, progress=False,
+                  report=False)

@@ -43,17 +43,13 @@ class Drivers:
         return Drivers(self.a_m_s2[sl], self.b_m_s2[sl], self.T_s[sl], self.s0_m[sl],
                        self.driver_id[sl])
 
-    @classmethod
-    def single(cls, a: float, b: float, T: float, s0: float) -> "Drivers":
-        return cls(np.array([a]), np.array([b]), np.array([T]), np.array([s0]), np.array([0]))
-
 
 @dataclass(frozen=True)
 class EngineConfig:
     """Settings shared by the engines. One default, stated here.
 
-    v0_m_s : desired speed of every follower [m/s]. 120 km/h... the paper does not state v0; a
-        value above every leader speed in the shipped traces (max 35 m/s, CMAP morning trip) means
+    v0_m_s : desired speed of every follower [m/s] (38 m/s = 136.8 km/h). The paper does not
+        state v0; a value above every leader speed of the shipped traces (max 35 m/s) means
         followers are limited by the leader, not by v0.
     settle_s : time the leader stands still after the trace ends so followers can arrive.
     """
@@ -74,7 +70,8 @@ class Trajectories:
     ``accel_m_s2`` [N, T]. ``position_m`` is the follower's front-bumper distance from where the
     leader's front started (so the leader starts at 0 and the follower at -(length + s0)).
     Row k is the state after k steps (row 0 is the initial state at rest).
-    Per driver [N]: ``collisions`` (steps with gap < 0 reported by SUMO/the engine),
+    Per driver [N]: ``collisions`` (collision onsets: steps in which the bumper gap falls below
+    SUMO's -1e-3 m, counted once per collision, as SUMO reports them),
     ``emergency_brakings`` (braking events that reached the emergency deceleration),
     ``min_gap_m``.
     """

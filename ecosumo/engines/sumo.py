@@ -4,7 +4,7 @@ Each pair has its own straight edge (see :mod:`ecosumo.network`). The leader rep
 ``setSpeedMode(0)`` + ``setSpeed`` every step; the follower is SUMO's IDM with the driver's vType.
 libsumo holds one simulation per process: this module starts it inside :func:`simulate` and
 closes it before returning, so callers run batches in worker processes (see ``ecosumo.study``).
-Facts about SUMO this relies on are in ``docs/sumo-engine.md`` (from the measured notes).
+What this relies on in SUMO, and the options it sets, is in ``docs/model.md``.
 """
 
 from __future__ import annotations

@@ -5,8 +5,12 @@ kW (Rakha et al. 2011). Eq. (5) as printed leaves P == 0 to neither branch; here
 idle branch ``alpha0``, which is also what the first branch gives at P = 0, so the rate is
 continuous and the choice changes no number.
 
-The trip fuel is the time integral of the rate, ``sum(f * dt)`` (left Riemann sum on the
-simulation grid), not ``sum(f)``: the two agree only for a 1 s step.
+The trip fuel is the time integral of the rate, ``sum(f * dt)`` over the samples given, not
+``sum(f)``: the two agree only for a 1 s step. Which interval a sample stands for is the caller's
+choice: the calibration pairs v_i with the forward difference (v_{i+1} - v_i)/dt on the 1 Hz EPA
+schedules (which reproduces the published Accord coefficients); the study pairs each simulated
+step's speed v_k with (v_k - v_{k-1})/dt, the step SUMO actually moved (docs/model.md). The two
+pairings differ by O(dt) and converge as the step shrinks.
 
 Pure numerical code: arrays in, arrays out; a *vehicle* is any object with the attributes of
 :class:`VehicleParameters` (``ecosumo.vehicles.Vehicle`` is one).
@@ -145,9 +149,9 @@ def trip_fuel_l(
 ) -> np.ndarray | float:
     """Trip fuel: time integral of the eq. (5) rate over the last (time) axis.
 
-    ``fuel = sum_i f(P_i) * step_s`` — sample i stands for the interval [t_i, t_i + step_s]
-    (pair it with :func:`ecosumo.physics.power.accel_forward_difference` or an engine's per-step
-    acceleration). Works in row blocks, so a [1000, 12000] input needs only a few MB of scratch.
+    ``fuel = sum_i f(P_i) * step_s`` over the samples given, each standing for one step of
+    ``step_s`` (pair speeds with :func:`ecosumo.physics.power.accel_forward_difference`, or, as
+    the study does, give an engine's rows 1..K with their per-step acceleration). Works in row blocks, so a [1000, 12000] input needs only a few MB of scratch.
 
     Parameters
     ----------
