@@ -64,7 +64,6 @@ EPA_HIGHWAY_SLOPE = 1.3466
 MPG_TABLE_CYCLES = ("udds", "hwfet", "us06", "nycc")
 #: The shipped EPA schedules (repository ``data/cycles``).
 DEFAULT_CYCLES_DIR = Path(__file__).resolve().parents[2] / "data" / "cycles"
-CYCLE_HEADER = ("time_s", "speed_mps")
 
 
 # --- EPA label conversion and eq. (6) ---------------------------------------------------------
@@ -194,32 +193,14 @@ def solve_coefficients(
 
 @functools.lru_cache(maxsize=16)
 def _read_cycle_cached(path: str) -> tuple[np.ndarray, float]:
-    p = Path(path)
-    try:
-        with p.open(encoding="utf-8") as fh:
-            header = fh.readline().strip()
-        data = np.loadtxt(p, delimiter=",", skiprows=1, dtype=np.float64, ndmin=2)
-    except OSError as exc:
-        raise InputError(str(p), f"cannot read drive schedule ({exc.strerror})",
-                         "give a CSV with columns time_s,speed_mps") from None
-    except ValueError as exc:
-        raise InputError(str(p), f"not a numeric CSV ({exc})",
-                         "give a CSV with columns time_s,speed_mps") from None
-    if tuple(h.strip() for h in header.split(",")) != CYCLE_HEADER:
-        raise InputError(f"{p}:1", f"header is {header!r}", "expected 'time_s,speed_mps'")
-    if data.shape[1] != 2 or data.shape[0] < 2:
-        raise InputError(str(p), "need two columns and at least two rows",
-                         "columns time_s,speed_mps")
-    time_s, speed = data[:, 0], data[:, 1]
-    steps = np.diff(time_s)
-    if not np.allclose(steps, steps[0], rtol=0, atol=1e-9) or steps[0] <= 0:
-        raise InputError(str(p), "time_s is not a uniform increasing grid",
-                         "resample the schedule first")
-    if np.any(speed < 0) or not np.all(np.isfinite(speed)):
-        raise InputError(str(p), "speed_mps has negative or non-finite values", "fix the file")
-    speed = np.ascontiguousarray(speed)
+    from ecosumo.traces.csv import read_cycle_csv as read_trace  # the one CSV reader
+
+    trace = read_trace(path)
+    if not trace.is_uniform:
+        raise InputError(path, "time_s is not a uniform grid", "resample the schedule first")
+    speed = np.ascontiguousarray(trace.speed_m_s)
     speed.setflags(write=False)
-    return speed, float(steps[0])
+    return speed, trace.step_s
 
 
 def read_cycle_csv(path: str | Path) -> tuple[np.ndarray, float]:
