@@ -42,6 +42,31 @@ def _cmd_report(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_advise(args: argparse.Namespace) -> int:
+    from ecosumo.advise import advise, route_ranking
+
+    driver = {"a_m_s2": args.a, "b_m_s2": args.b, "T_s": args.T, "s0_m": args.s0}
+    change = tuple(args.change) if args.change else ("a_m_s2", "b_m_s2", "T_s", "s0_m")
+    advice = advise(args.dir, driver, change=change, time_slack_s=args.time_slack_s)
+    if args.json:
+        print(json.dumps({"driver": driver, "advice": [a.to_dict() for a in advice]}, indent=2))
+        return 0
+    print(f"driver: a = {args.a} m/s2, b = {args.b} m/s2, T = {args.T} s, s0 = {args.s0} m")
+    for a in advice:
+        setting = ", ".join(f"{k} = {v:.3g}" for k, v in a.best.items() if k in change)
+        print(f"{a.scenario}: now {a.current_fuel_l:.4f} L in {a.current_time_s:.0f} s; "
+              f"advised {setting}: {a.best_fuel_l:.4f} L in {a.best_time_s:.0f} s "
+              f"({a.saving_pct:.1f} % less); best single change: {a.single_parameter} = "
+              f"{a.single_value:.3g} ({a.single_fuel_l:.4f} L)")
+    ranking = route_ranking(advice)
+    if ranking["traffic"].nunique() > 1:
+        print("\nroutes by predicted fuel for this driver:")
+        for vehicle, sub in ranking.groupby("vehicle", sort=False):
+            order = ", ".join(f"{r.traffic} {r.current_fuel_l:.3f} L" for r in sub.itertuples())
+            print(f"  {vehicle}: {order}")
+    return 0
+
+
 def _cmd_traces_show(args: argparse.Namespace) -> int:
     from ecosumo.traces.io import load_traces
     from ecosumo.traces.summary import plot_traces, summarize
@@ -157,6 +182,19 @@ def build_parser() -> argparse.ArgumentParser:
                      help="skip the comparison with SUMO's emission models")
     run.add_argument("--quiet", action="store_true", help="no progress bars")
     run.set_defaults(func=_cmd_run)
+
+    adv = sub.add_parser("advise", help="what one driver would save by changing style (from a run)")
+    adv.add_argument("dir", help="a finished results folder")
+    adv.add_argument("--a", type=float, required=True, help="max. acceleration [m/s^2]")
+    adv.add_argument("--b", type=float, required=True, help="desired deceleration [m/s^2]")
+    adv.add_argument("--T", type=float, required=True, help="time headway [s]")
+    adv.add_argument("--s0", type=float, required=True, help="jam distance [m]")
+    adv.add_argument("--change", nargs="+", metavar="PARAM",
+                     help="parameters the driver would change (a_m_s2 b_m_s2 T_s s0_m; default all)")
+    adv.add_argument("--time-slack-s", type=float, default=0.0,
+                     help="how much longer [s] the advised trip may take (default 0)")
+    adv.add_argument("--json", action="store_true")
+    adv.set_defaults(func=_cmd_advise)
 
     rep = sub.add_parser("report", help="(re)write DIR/report.html from a results folder")
     rep.add_argument("dir")
