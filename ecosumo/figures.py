@@ -186,9 +186,7 @@ def fuel_vs_acceleration(panels: Sequence[dict], *, title: str, ncols: int) -> F
         ax.set_xlabel(PARAMETER_LABELS["a_m_s2"])
         ax.set_ylabel("trip fuel [L]")
         ax.grid(alpha=0.3)
-        if p.get("note"):
-            ax.text(0.02, 0.97, p["note"], transform=ax.transAxes, va="top", fontsize="small",
-                    bbox=dict(facecolor="white", alpha=0.7, lw=0))
+        _note(ax, p.get("note"))
         ax.legend(fontsize="small", loc="lower right")
     return fig
 
@@ -240,11 +238,16 @@ def predicted_vs_observed(panels: Sequence[dict], *, title: str, ncols: int) -> 
         ax.set_xlabel("simulated trip fuel [L]")
         ax.set_ylabel("GPR-predicted trip fuel [L]")
         ax.grid(alpha=0.3)
-        if p.get("note"):
-            ax.text(0.02, 0.97, p["note"], transform=ax.transAxes, va="top", fontsize="small",
-                    bbox=dict(facecolor="white", alpha=0.7, lw=0))
+        _note(ax, p.get("note"))
         ax.legend(fontsize="small", loc="lower right")
     return fig
+
+
+def _note(ax, note: str | None) -> None:
+    """A small boxed text in the panel's top-left corner (R^2, spread, KL...)."""
+    if note:
+        ax.text(0.02, 0.97, note, transform=ax.transAxes, va="top", fontsize="small",
+                bbox=dict(facecolor="white", alpha=0.7, lw=0))
 
 
 def predicted_distributions(panels: Sequence[dict], *, title: str, ncols: int) -> Figure:
@@ -262,9 +265,7 @@ def predicted_distributions(panels: Sequence[dict], *, title: str, ncols: int) -
         ax.set_xlabel("trip fuel [L]")
         ax.set_ylabel("probability per bin [-]")
         ax.grid(alpha=0.3)
-        if p.get("note"):
-            ax.text(0.02, 0.97, p["note"], transform=ax.transAxes, va="top", fontsize="small",
-                    bbox=dict(facecolor="white", alpha=0.7, lw=0))
+        _note(ax, p.get("note"))
         ax.legend(fontsize="small", loc="upper right")
     return fig
 
