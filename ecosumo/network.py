@@ -29,7 +29,7 @@ EDGE_SPEED_M_S = 50.0
 #: Road beyond the end of the trace [m], so no vehicle reaches the edge end while the pair lives.
 EDGE_MARGIN_M = 1000.0
 #: Bump this when the network layout changes, so cached files from older layouts are not reused.
-LAYOUT_VERSION = 1
+LAYOUT_VERSION = 2
 
 #: The repository's network cache; ECOSUMO_NET_DIR moves it (the tests use a temporary one).
 DEFAULT_NET_DIR = Path(__file__).resolve().parent.parent / "sumo_nets"
@@ -143,7 +143,9 @@ def build_corridor_network(trace: Trace, n_edges: int, *, start_offset_m: float 
                "--output-file", str(out), "--no-internal-links", "true", "--no-turnarounds", "true",
                "--offset.disable-normalization", "true", "--geometry.min-dist", "0.01",
                "--output.street-names", "false", "--no-warnings", "true", "--write-license", "false",
-               "--output.original-names", "false"]
+               "--output.original-names", "false",
+               # millimetres (netconvert's default is 2 decimals: 1 cm steps in the elevation)
+               "--precision", "3"]
         proc = subprocess.run(cmd, capture_output=True, text=True)
         if proc.returncode != 0:
             raise EcosumoError(f"netconvert failed building {path.name}: {proc.stderr.strip()[-2000:]}")

@@ -37,6 +37,9 @@ MAX_PLAUSIBLE_DECEL_M_S2 = 9.5
 #: Standard deviation of the Gaussian that smooths GPS elevation along distance [m]. GPS altitude
 #: scatters by metres from fix to fix; over 100 m that is still a percent of grade or more.
 ELEVATION_SIGMA_M = 100.0
+#: Spacing of the smoothed elevation profile [m]: a quarter of the smoothing width, so the
+#: piecewise-linear profile follows the smoothed curve closely.
+PROFILE_STEP_M = 25.0
 #: Steepest grade kept after smoothing (rise/run); steeper segments are clipped (counted).
 MAX_GRADE = 0.15
 #: Comfortable acceleration for the start ramp [m/s2] and deceleration for the end ramp [m/s2]:
@@ -184,12 +187,15 @@ def remove_implausible(trace: Trace, *, max_speed_m_s: float = MAX_PLAUSIBLE_SPE
 
 def smooth_elevation(trace: Trace, *, sigma_m: float = ELEVATION_SIGMA_M,
                      max_grade: float = MAX_GRADE) -> Trace:
-    """Smooth the elevation profile along distance, then limit the grade.
+    """Smooth the elevation profile along distance onto a regular grid, then limit the grade.
 
-    Each profile point becomes the Gaussian-weighted mean (standard deviation ``sigma_m``,
-    truncated at 3 sigma) of the elevations around it in distance, so irregular point spacing
-    does not bias the result. Segments still steeper than ``max_grade`` are clipped to it and the
-    profile re-integrated from the first point.
+    The smoothed profile is the Gaussian-weighted mean (standard deviation ``sigma_m``, truncated
+    at 3 sigma) of the recorded elevations around each point of a grid every ``PROFILE_STEP_M``
+    along the distance (and at the last recorded distance). A regular grid, not the recorded
+    points: GPS fixes cluster where the car is slow (a metre apart at stops), and such short
+    segments turn millimetre roundings of the elevation into large grades in the SUMO network.
+    Segments still steeper than ``max_grade`` are clipped to it and the profile re-integrated
+    from the first point.
 
     Returns
     -------
@@ -200,13 +206,15 @@ def smooth_elevation(trace: Trace, *, sigma_m: float = ELEVATION_SIGMA_M,
     """
     if not trace.has_elevation or trace.profile_distance_m.size < 2:
         return trace
-    x, z = trace.profile_distance_m, trace.profile_elevation_m
-    lo = np.searchsorted(x, x - 3 * sigma_m, side="left")
-    hi = np.searchsorted(x, x + 3 * sigma_m, side="right")
-    zs = np.empty_like(z)
+    x_in, z_in = trace.profile_distance_m, trace.profile_elevation_m
+    x = np.unique(np.concatenate([np.arange(x_in[0], x_in[-1], PROFILE_STEP_M), [x_in[-1]]]))
+    lo = np.searchsorted(x_in, x - 3 * sigma_m, side="left")
+    hi = np.searchsorted(x_in, x + 3 * sigma_m, side="right")
+    zs = np.empty_like(x)
     for i in range(x.size):
-        w = np.exp(-0.5 * ((x[lo[i]:hi[i]] - x[i]) / sigma_m) ** 2)
-        zs[i] = np.dot(w, z[lo[i]:hi[i]]) / w.sum()
+        w = np.exp(-0.5 * ((x_in[lo[i]:hi[i]] - x[i]) / sigma_m) ** 2)
+        zs[i] = np.dot(w, z_in[lo[i]:hi[i]]) / w.sum()
+    z = np.interp(x, x_in, z_in)  # the recorded profile on the grid, for max_change_m
     grade = np.diff(zs) / np.diff(x)
     clipped = np.abs(grade) > max_grade
     if clipped.any():
@@ -215,7 +223,7 @@ def smooth_elevation(trace: Trace, *, sigma_m: float = ELEVATION_SIGMA_M,
     meta = add_repairs(trace.meta, grade_clipped=int(clipped.sum()))
     meta["elevation_smoothing"] = {"sigma_m": float(sigma_m),
                                    "max_change_m": float(np.max(np.abs(zs - z)))}
-    return trace.replace(profile_elevation_m=zs, meta=meta)
+    return trace.replace(profile_distance_m=x, profile_elevation_m=zs, meta=meta)
 
 
 def ensure_rest_at_ends(trace: Trace, *, accel_m_s2: float = REST_RAMP_ACCEL_M_S2,
