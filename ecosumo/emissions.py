@@ -7,9 +7,13 @@ Engine-independent: the input is speed and position [drivers, steps] (the
 
 How (one libsumo run for all drivers and classes):
 
-- One replay vehicle per (class, driver), each alone on its own edge of a corridor network built
-  from the trace (:func:`ecosumo.network.build_corridor_network`), so SUMO sees the trace's
-  grade at the vehicle's position.
+- One replay vehicle per driver, each alone on its own edge of a corridor network built from
+  the trace (:func:`ecosumo.network.build_corridor_network`), so SUMO sees the trace's grade at
+  the vehicle's position. All replay vehicles share one vType; after each step its emission
+  class is switched to each requested class in turn and every vehicle's fuel read. SUMO computes
+  ``getFuelConsumption`` from the vehicle's current speed, acceleration and slope with the type's
+  class at the time of the call, so this equals one vehicle per class bit for bit (tested) at
+  about a third of the cost for five classes.
 - Row 0 of a trajectory is the insertion (``departPos``/``departSpeed`` = row 0). For k >= 1 the
   replay sets ``setSpeedMode(0)`` + ``setSpeed(v[k])`` before step k, so after the step the speed
   is ``v[k]``, the position ``x[k-1] + v[k] dt`` (SUMO's semi-implicit Euler, as in the engines),
@@ -72,6 +76,8 @@ SLOPE_TOL_DEG = 0.02
 #: Positions and slopes are read back every this many steps (and at each window's last row).
 #: A position error is cumulative (x is a running sum of speeds), so a stride cannot hide one.
 CHECK_EVERY_STEPS = 10
+#: The vType every replay vehicle has; its emission class is switched per class after each step.
+REPLAY_TYPE = "replay"
 
 
 def validate_classes(classes: Sequence[str] | str, where: str) -> tuple[str, ...]:
@@ -264,22 +270,18 @@ def _expected_slope_deg(trace: Trace, pos_m: np.ndarray) -> np.ndarray:
 
 
 def _write_routes(path: Path, speed0: np.ndarray, depart_pos: np.ndarray,
-                  classes: tuple[str, ...]) -> list[list[str]]:
-    """One vType per class, one vehicle per (class, driver) on edge j*N + i; ids [driver][class]."""
-    n = speed0.size
-    lines = ["<routes>"]
-    for j, cls in enumerate(classes):
-        # Large limits: with speed mode 0 SUMO ignores them, they only keep it from warning.
-        lines.append(f'    <vType id="c{j}" emissionClass="{cls}" length="{REPLAY_LENGTH_M!r}" '
-                     'maxSpeed="100" accel="50" decel="50" emergencyDecel="50" speedDev="0" '
-                     'sigma="0"/>')
-    ids = [[f"c{j}d{i}" for j in range(len(classes))] for i in range(n)]
-    for j in range(len(classes)):
-        for i in range(n):
-            edge = CorridorNetwork.edge_id(j * n + i)
-            lines.append(f'    <vehicle id="{ids[i][j]}" type="c{j}" depart="0" departLane="0" '
-                         f'departPos="{float(depart_pos[i])!r}" '
-                         f'departSpeed="{float(speed0[i])!r}"><route edges="{edge}"/></vehicle>')
+                  first_class: str) -> list[str]:
+    """One vehicle per driver on edge i, all of one vType; returns the vehicle ids."""
+    # Large limits: with speed mode 0 SUMO ignores them, they only keep it from warning.
+    lines = ["<routes>",
+             f'    <vType id="{REPLAY_TYPE}" emissionClass="{first_class}" '
+             f'length="{REPLAY_LENGTH_M!r}" maxSpeed="100" accel="50" decel="50" '
+             'emergencyDecel="50" speedDev="0" sigma="0"/>']
+    ids = [f"d{i}" for i in range(speed0.size)]
+    for i, vid in enumerate(ids):
+        lines.append(f'    <vehicle id="{vid}" type="{REPLAY_TYPE}" depart="0" departLane="0" '
+                     f'departPos="{float(depart_pos[i])!r}" departSpeed="{float(speed0[i])!r}">'
+                     f'<route edges="{CorridorNetwork.edge_id(i)}"/></vehicle>')
     lines.append("</routes>\n")
     path.write_text("\n".join(lines))
     return ids
@@ -307,42 +309,57 @@ def _replay(speed: np.ndarray, pos: np.ndarray, trace: Trace, classes: tuple[str
     n, t = speed.shape
     c = len(classes)
     offset = _start_offset(pos[:, 0])
-    network = build_corridor_network(trace, n * c, start_offset_m=offset, net_dir=net_dir)
+    network = build_corridor_network(trace, n, start_offset_m=offset, net_dir=net_dir)
     if float(pos.max()) + offset > network.edge_length_m - 1.0:
-        room = network.edge_length_m - offset
         raise InputError(f"trace {trace.name!r}", f"trajectories reach {pos.max():.1f} m, beyond "
-                         f"the corridor built for the trace ({room:.1f} m)",
+                         f"the corridor built for the trace ({network.edge_length_m - offset:.1f} m)",
                          "pass the trace the trajectories were simulated behind")
     order = np.argsort(-until, kind="stable")  # drivers in order of window end, latest first
     until_sorted = until[order]
     n_active = np.searchsorted(-until_sorted, -np.arange(t + 1), side="right")  # until >= k
-    sums = np.zeros(n * c)  # sorted driver-major, class-minor
+    sums = np.zeros((c, n))  # [class, sorted driver]
     rec: dict[str, np.ndarray] = {}
     if record:
-        rec = {k: np.zeros((t, n * c)) for k in ("fuel_mg_s", "accel_m_s2", "slope_deg")}
+        rec = {k: np.zeros((c, n, t)) for k in ("fuel_mg_s", "accel_m_s2", "slope_deg")}
     with tempfile.TemporaryDirectory(prefix="ecosumo-emis-") as tmp:
         routes = Path(tmp) / "replay.rou.xml"
-        ids = _write_routes(routes, speed[:, 0], pos[:, 0] + offset, classes)
-        veh = [ids[i] for i in order]  # [sorted driver][class]
-        flat = [vid for per_driver in veh for vid in per_driver]
+        ids = _write_routes(routes, speed[:, 0], pos[:, 0] + offset, classes[0])
+        veh = [ids[i] for i in order]  # by sorted driver
         libsumo.start(_sumo_args(network.path, routes, step_s))
         try:
             vehicle = libsumo.vehicle
+            set_class = libsumo.vehicletype.setEmissionClass
             libsumo.simulationStep()  # inserts every replay vehicle: row 0
-            if vehicle.getIDCount() != n * c:
-                raise EcosumoError(f"SUMO inserted {vehicle.getIDCount()} of {n * c} replay "
+            if vehicle.getIDCount() != n:
+                raise EcosumoError(f"SUMO inserted {vehicle.getIDCount()} of {n} replay "
                                    "vehicles (a network or depart position problem)")
-            for vid in flat:
+            for vid in veh:
                 vehicle.setSpeedMode(vid, 0)
             get_fuel, set_speed, step = (vehicle.getFuelConsumption, vehicle.setSpeed,
                                          libsumo.simulationStep)
             spd = speed[order]
+
+            def read_all(k: int, na: int) -> None:
+                active = veh[:na]
+                for j, cls in enumerate(classes):
+                    if c > 1:
+                        set_class(REPLAY_TYPE, cls)
+                    rates = [get_fuel(vid) for vid in active]
+                    if k > 0:
+                        sums[j, :na] += rates
+                    if record:
+                        rec["fuel_mg_s"][j, :na, k] = rates
+                if record:
+                    acc = [vehicle.getAcceleration(v) for v in active]
+                    slope = [vehicle.getSlope(v) for v in active]
+                    rec["accel_m_s2"][:, :na, k] = acc
+                    rec["slope_deg"][:, :na, k] = slope
+
             if record:
-                _record(rec, 0, flat, vehicle)
-            _check(vehicle, veh, order, np.arange(n), 0, pos, offset, trace, classes)
+                read_all(0, n)
+            _check(vehicle, veh, order, np.arange(n), 0, pos, offset, trace)
             for i in range(int(n_active[1]), n):  # empty windows (until = 0)
-                for vid in veh[i]:
-                    vehicle.remove(vid)
+                vehicle.remove(veh[i])
             k_last = int(until_sorted[0])
             for k in range(1, k_last + 1):
                 na = int(n_active[k])
@@ -352,57 +369,43 @@ def _replay(speed: np.ndarray, pos: np.ndarray, trace: Trace, classes: tuple[str
                     changed = np.flatnonzero(spd[:na, k] != spd[:na, k - 1])
                 col = spd[:, k]
                 for i in changed.tolist():
-                    v = float(col[i])
-                    for vid in veh[i]:
-                        set_speed(vid, v)
+                    set_speed(veh[i], float(col[i]))
                 step()
-                m = na * c
-                sums[:m] += [get_fuel(vid) for vid in flat[:m]]
-                if record:
-                    _record(rec, k, flat, vehicle)
+                read_all(k, na)
                 ending = int(n_active[k + 1])
                 if k % CHECK_EVERY_STEPS == 0 or ending < na:
                     rows = np.arange(na) if k % CHECK_EVERY_STEPS == 0 else np.arange(ending, na)
-                    _check(vehicle, veh, order, rows, k, pos, offset, trace, classes)
+                    _check(vehicle, veh, order, rows, k, pos, offset, trace)
                 for i in range(ending, na):  # windows that end at this row: done with them
-                    for vid in veh[i]:
-                        vehicle.remove(vid)
+                    vehicle.remove(veh[i])
         finally:
             libsumo.close()
     total = np.empty((c, n))
-    total[:, order] = sums.reshape(n, c).T
+    total[:, order] = sums
     if record:
-        unsorted = {}
         for key, arr in rec.items():
-            out = np.empty((c, n, t))
-            out[:, order, :] = arr.reshape(t, n, c).transpose(2, 1, 0)
-            unsorted[key] = out
-        rec = unsorted
+            out = np.empty_like(arr)
+            out[:, order, :] = arr
+            rec[key] = out
     return total, rec
 
 
-def _record(rec: dict[str, np.ndarray], k: int, flat: list[str], vehicle) -> None:
-    rec["fuel_mg_s"][k] = [vehicle.getFuelConsumption(v) for v in flat]
-    rec["accel_m_s2"][k] = [vehicle.getAcceleration(v) for v in flat]
-    rec["slope_deg"][k] = [vehicle.getSlope(v) for v in flat]
-
-
-def _check(vehicle, veh: list[list[str]], order: np.ndarray, rows: np.ndarray, k: int,
-           pos: np.ndarray, offset: float, trace: Trace, classes: tuple[str, ...]) -> None:
-    """SUMO's positions (every class) and slope (first class) against the input and the trace."""
+def _check(vehicle, veh: list[str], order: np.ndarray, rows: np.ndarray, k: int,
+           pos: np.ndarray, offset: float, trace: Trace) -> None:
+    """SUMO's positions and slopes against the input and the trace."""
     if rows.size == 0:
         return
     drivers = order[rows]
     want = pos[drivers, k]
-    got = np.array([[vehicle.getLanePosition(vid) for vid in veh[i]] for i in rows]) - offset
-    err = np.abs(got - want[:, None])
+    got = np.array([vehicle.getLanePosition(veh[i]) for i in rows]) - offset
+    err = np.abs(got - want)
     if err.max() > POSITION_TOL_M:
-        r, j = np.unravel_index(int(err.argmax()), err.shape)
+        r = int(err.argmax())
         raise EcosumoError(
-            f"replay of driver {int(drivers[r])} under {classes[j]} is at {got[r, j]:.9f} m after "
+            f"replay of driver {int(drivers[r])} is at {got[r]:.9f} m after "
             f"step {k}, the input says {want[r]:.9f} m: positions must follow from the speeds by "
             "SUMO's update x[k] = x[k-1] + v[k]*dt (semi-implicit Euler)")
-    slope = np.array([vehicle.getSlope(veh[i][0]) for i in rows])
+    slope = np.array([vehicle.getSlope(veh[i]) for i in rows])
     expect = _expected_slope_deg(trace, want)
     bad = np.abs(slope - expect)
     if bad.max() > SLOPE_TOL_DEG:

@@ -142,7 +142,7 @@ def required_networks(scenario: Scenario, tasks: list[BatchTask] | None = None) 
     """(traffic dict, edges) of every corridor network the study's batches use.
 
     The SUMO engine runs a batch on a network of ``network_edges`` edges; the emission replay
-    uses one edge per driver and SUMO class. Both start the trace at LEADER_DEPART_POS_M.
+    uses one edge per compared driver. Both start the trace at LEADER_DEPART_POS_M.
     """
     tasks = tasks if tasks is not None else plan_batches(scenario, Path("."))
     need = {}
@@ -152,9 +152,8 @@ def required_networks(scenario: Scenario, tasks: list[BatchTask] | None = None) 
             need[(name, task.network_edges)] = task.traffic
         n_compared = int(emission_subset(task, np.arange(task.first_driver, task.first_driver
                                                          + task.n_drivers)).sum())
-        if n_compared:
-            n_cls = len({c for cs in task.emission_classes.values() for c in cs})
-            need[(name, n_compared * n_cls)] = task.traffic
+        if n_compared:  # one replay vehicle per compared driver, all classes on it
+            need[(name, n_compared)] = task.traffic
     return [(traffic, edges) for (_, edges), traffic in need.items()]
 
 

@@ -242,3 +242,24 @@ def test_network_with_other_elevation_is_refused(net_dir, monkeypatch):
                         lambda _trace, n, **kw: real_build(steeper, n, **kw))
     with pytest.raises(EcosumoError, match="does not carry the elevation"):
         em.sumo_fuel_l((v, pos), trace, ["HBEFA3/PC_G_EU4"], step_s=DT, net_dir=net_dir)
+
+
+def test_switching_the_class_equals_a_replay_per_class_bit_for_bit():
+    """All classes on one replay vehicle (class switched after each step) = one run per class."""
+    from ecosumo.batch import traffic_trace
+    from ecosumo.drivers import draw_uniform_drivers
+    from ecosumo.engines import fast
+    from ecosumo.engines.base import EngineConfig
+    from ecosumo.scenario import TABLE1_RANGES
+
+    # Bremen has grade, so the slope term of every model is exercised
+    trace = traffic_trace({"name": "bremen", "trace": str(DATA / "gps" / "bremen_2020-03-25.gpx")},
+                          1.0)
+    traj = fast.simulate(trace, draw_uniform_drivers(TABLE1_RANGES, np.arange(3), seed=2),
+                         EngineConfig(step_s=1.0))
+    classes = ("HBEFA4/PC_petrol_Euro-4", "HBEFA3/PC_G_EU4", "PHEMlight5/PC_EU4_G",
+               "HBEFA4/LCV_petrol_N1-II_Euro-6ab", "HBEFA3/LDV_G_EU6")
+    together = em.sumo_fuel_l(traj, trace, classes, step_s=1.0)
+    for cls in classes:
+        alone = em.sumo_fuel_l(traj, trace, [cls], step_s=1.0)[cls]
+        assert np.array_equal(together[cls], alone), cls
