@@ -9,7 +9,6 @@ finished batch: that is what ``--resume`` relies on.
 
 from __future__ import annotations
 
-import functools
 import os
 from dataclasses import dataclass
 from pathlib import Path
@@ -21,6 +20,7 @@ from ecosumo.drivers import draw_test_drivers, draw_uniform_drivers
 from ecosumo.engines.base import (LEADER_DEPART_POS_M, Drivers, EngineConfig, iter_chunks,
                                   leader_schedule)
 from ecosumo.reduction import CHUNK_ROWS, TripReducer
+from ecosumo.traces.io import leader_trace
 from ecosumo.traces.trace import Trace
 
 
@@ -63,21 +63,6 @@ def batch_done(task: BatchTask) -> bool:
 
 def batch_path(out_dir: Path, group: str, traffic: str, index: int) -> Path:
     return out_dir / "batches" / group / traffic / f"b{index:05d}.parquet"
-
-
-@functools.lru_cache(maxsize=16)
-def load_traffic_trace(trace: str, trip: int | None, date: str | None, period: str | None,
-                       step_s: float) -> Trace:
-    """The leader of a traffic spec: read, brought to rest at both ends, on the simulation grid."""
-    from ecosumo.traces.clean import prepare_leader
-    from ecosumo.traces.io import select_trace
-
-    return prepare_leader(select_trace(trace, trip=trip, date=date, period=period), step_s=step_s)
-
-
-def traffic_trace(traffic: dict, step_s: float) -> Trace:
-    return load_traffic_trace(str(traffic["trace"]), traffic.get("trip"), traffic.get("date"),
-                              traffic.get("period"), step_s)
 
 
 def driver_rows(task: BatchTask, trace: Trace, red: TripReducer, drivers: Drivers,
@@ -132,7 +117,7 @@ def run_batch(task: BatchTask) -> str:
     from ecosumo.network import build_corridor_network
     from ecosumo.vehicles import get_vehicle
 
-    trace = traffic_trace(task.traffic, task.config.step_s)
+    trace = leader_trace(task.traffic, task.config.step_s)
     ids = np.arange(task.first_driver, task.first_driver + task.n_drivers)
     draw = draw_test_drivers if task.group == "test" else draw_uniform_drivers
     drivers = draw(task.ranges, ids, task.seed)

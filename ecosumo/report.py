@@ -304,12 +304,12 @@ def week_trips(folder: Path) -> dict[str, list]:
 
 
 def _traffic_figures(w: _Writer) -> str:
-    from ecosumo.batch import traffic_trace
+    from ecosumo.traces.io import leader_trace
 
     res = w.res
     out = []
     try:
-        leaders = [(t, traffic_trace(t, res.step_s)) for t in res.scenario["traffic"]]
+        leaders = [(t, leader_trace(t, res.step_s)) for t in res.scenario["traffic"]]
     except (InputError, OSError) as exc:  # e.g. a results folder moved away from its traces
         return para(f"The traffic traces named in manifest.json cannot be read ({exc}); Figs. 4-6 "
                     "are left out.")

@@ -17,7 +17,7 @@ def apply_requirement(df: pd.DataFrame, scenario) -> pd.DataFrame:
 
     The references per traffic are the leader's trip distance and duration, from the trace.
     """
-    from ecosumo.batch import traffic_trace
+    from ecosumo.traces.io import leader_trace
 
     df = df.copy()
     reasons = np.full(len(df), "", dtype=object)
@@ -25,7 +25,7 @@ def apply_requirement(df: pd.DataFrame, scenario) -> pd.DataFrame:
         sel = (df["traffic"] == spec.name).to_numpy()
         if not sel.any():
             continue
-        trace = traffic_trace(spec.as_dict(), scenario.step_s)
+        trace = leader_trace(spec.as_dict(), scenario.step_s)
         ref_d = trace.total_distance_m
         # the leader moves in row k when its speed there is > 0 (x_k = x_{k-1} + v_k dt): its
         # last movement, by the followers' arrival rule, is the last such row

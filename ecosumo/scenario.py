@@ -37,7 +37,7 @@ class TrafficSpec:
     kind: str = ""  # free label, e.g. "local" or "highway" (the report groups by it)
 
     def as_dict(self) -> dict:
-        """The picklable form batches carry (and ``batch.traffic_trace`` reads)."""
+        """The picklable form batches carry (and ``traces.io.leader_trace`` reads)."""
         return {"name": self.name, "trace": str(self.trace), "trip": self.trip,
                 "date": self.date, "period": self.period, "kind": self.kind}
 
@@ -296,10 +296,10 @@ def _check_analysis(where: str, a: AnalysisSpec) -> None:
 
 def _check_trace(where: str, i: int, spec: TrafficSpec, step_s: float) -> None:
     """Read the traffic's trace now, so a bad selection fails at load, naming the entry."""
-    from ecosumo.batch import traffic_trace
+    from ecosumo.traces.io import leader_trace
 
     try:
-        trace = traffic_trace(spec.as_dict(), step_s)
+        trace = leader_trace(spec.as_dict(), step_s)
     except InputError as exc:
         raise InputError(where, f"traffic[{i}] ({spec.name}): {exc}",
                          "check its trace, date, period and trip keys") from None

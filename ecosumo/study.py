@@ -24,7 +24,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ecosumo.batch import BatchTask, batch_done, emission_subset, run_batch, traffic_trace
+from ecosumo.batch import BatchTask, batch_done, emission_subset, run_batch
+from ecosumo.traces.io import leader_trace
 from ecosumo.engines.base import EngineConfig
 from ecosumo.errors import EcosumoError
 from ecosumo.scenario import Scenario
@@ -163,7 +164,7 @@ def build_networks(scenario: Scenario, tasks: list[BatchTask] | None = None) -> 
 
     paths = []
     for traffic, edges in required_networks(scenario, tasks):
-        trace = traffic_trace(traffic, scenario.step_s)
+        trace = leader_trace(traffic, scenario.step_s)
         paths.append(build_corridor_network(trace, edges, start_offset_m=LEADER_DEPART_POS_M).path)
     return paths
 

@@ -246,14 +246,14 @@ def test_network_with_other_elevation_is_refused(net_dir, monkeypatch):
 
 def test_switching_the_class_equals_a_replay_per_class_bit_for_bit():
     """All classes on one replay vehicle (class switched after each step) = one run per class."""
-    from ecosumo.batch import traffic_trace
+    from ecosumo.traces.io import leader_trace
     from ecosumo.drivers import draw_uniform_drivers
     from ecosumo.engines import fast
     from ecosumo.engines.base import EngineConfig
     from ecosumo.scenario import TABLE1_RANGES
 
     # Bremen has grade, so the slope term of every model is exercised
-    trace = traffic_trace({"name": "bremen", "trace": str(DATA / "gps" / "bremen_2020-03-25.gpx")},
+    trace = leader_trace({"name": "bremen", "trace": str(DATA / "gps" / "bremen_2020-03-25.gpx")},
                           1.0)
     traj = fast.simulate(trace, draw_uniform_drivers(TABLE1_RANGES, np.arange(3), seed=2),
                          EngineConfig(step_s=1.0))

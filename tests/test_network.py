@@ -10,7 +10,7 @@ from ecosumo.engines.base import LEADER_DEPART_POS_M
 from ecosumo.network import DEFAULT_NET_DIR, build_corridor_network
 from ecosumo.scenario import load_scenario
 from ecosumo.study import build_networks, required_networks
-from ecosumo.batch import traffic_trace
+from ecosumo.traces.io import leader_trace
 from ecosumo.traces.clean import prepare_leader
 from ecosumo.traces.gpx import read_gpx
 
@@ -21,7 +21,7 @@ def test_shipped_scenario_nets_are_committed_and_rebuild_identically(tmp_path):
     for name in ("quick", "paper", "epa", "week"):
         scenario = load_scenario(ROOT / "scenarios" / f"{name}.toml")
         for traffic, edges in required_networks(scenario):
-            trace = traffic_trace(traffic, scenario.step_s)
+            trace = leader_trace(traffic, scenario.step_s)
             rebuilt = build_corridor_network(trace, edges, start_offset_m=LEADER_DEPART_POS_M,
                                              net_dir=tmp_path)
             committed = DEFAULT_NET_DIR / rebuilt.path.name

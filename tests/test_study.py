@@ -157,7 +157,7 @@ def test_fast_and_sumo_engines_give_the_same_study(tmp_path):
 
 def test_trip_reducer_matches_direct_integration_for_any_chunking():
     """Chunked fuel, arrival and distance equal a direct computation on the full arrays."""
-    from ecosumo.batch import traffic_trace
+    from ecosumo.traces.io import leader_trace
     from ecosumo.drivers import draw_uniform_drivers
     from ecosumo.engines import fast
     from ecosumo.engines.base import EngineConfig, iter_chunks
@@ -167,7 +167,7 @@ def test_trip_reducer_matches_direct_integration_for_any_chunking():
     from ecosumo.vehicles import get_vehicle
 
     config = EngineConfig(step_s=0.1)
-    trace = traffic_trace({"name": "udds", "trace": str(ROOT / "data/cycles/udds.csv")}, 0.1)
+    trace = leader_trace({"name": "udds", "trace": str(ROOT / "data/cycles/udds.csv")}, 0.1)
     drivers = draw_uniform_drivers(TABLE1_RANGES, np.arange(6), seed=3)
     traj = fast.simulate(trace, drivers, config)
     car = get_vehicle("accord_table2")

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import functools
+
 import csv
 import os
 import re
@@ -146,3 +148,20 @@ def select_trace(path: str | os.PathLike, *, trip: int | str | None = None,
                          "give trip = N (1-based) or date and period, e.g. "
                          "date = \"2007-05-24\", period = \"afternoon\"")
     return traces[0]
+
+
+@functools.lru_cache(maxsize=16)
+def _leader_trace(trace: str, trip: int | str | None, date: str | None, period: str | None,
+                  step_s: float) -> Trace:
+    from ecosumo.traces.clean import prepare_leader
+
+    return prepare_leader(select_trace(trace, trip=trip, date=date, period=period), step_s=step_s)
+
+
+def leader_trace(traffic: dict, step_s: float) -> Trace:
+    """The leader of a scenario's traffic entry: selected, cleaned, at rest at both ends, on the
+    simulation grid (``prepare_leader``). ``traffic`` has ``trace`` and optionally ``trip``,
+    ``date``, ``period`` (``TrafficSpec.as_dict()``); results are cached per process."""
+    return _leader_trace(str(traffic["trace"]), traffic.get("trip"), traffic.get("date"),
+                         traffic.get("period"), step_s)
+
