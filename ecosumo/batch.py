@@ -41,6 +41,7 @@ class BatchTask:
     network_edges: int
     save_trajectories: bool = False
     emission_drivers: int = 0  # SUMO's models on drivers with id < this (0: all)
+    emission_backend: str = "auto"  # see ecosumo.emissions.BACKENDS
 
     @property
     def path(self) -> Path:
@@ -82,11 +83,11 @@ def driver_rows(task: BatchTask, trace: Trace, red: TripReducer, drivers: Driver
     }
     emissions = {}
     if red.keep.any():
-        from ecosumo.emissions import sumo_fuel_l
+        from ecosumo.emissions import fuel_l
 
         classes = sorted({c for cs in task.emission_classes.values() for c in cs})
-        fuel_by_class = sumo_fuel_l((red.kept_speed, red.kept_pos), trace, classes, step_s=dt,
-                                    until_step=last[red.keep])
+        fuel_by_class = fuel_l((red.kept_speed, red.kept_pos), trace, classes, step_s=dt,
+                               backend=task.emission_backend, until_step=last[red.keep])
         for c in classes:
             emissions[c] = np.full(len(drivers), np.nan)
             emissions[c][red.keep] = fuel_by_class[c]

@@ -206,6 +206,84 @@ def sumo_fuel_rates(trajectories: Trajectories | tuple[np.ndarray, np.ndarray], 
     return {cls: {key: rec[key][j] for key in rec} for j, cls in enumerate(classes)}
 
 
+#: How SUMO's emission models are evaluated: "auto" computes the classes ecosumo re-implements
+#: natively (bit-identical to SUMO, see ecosumo.sumo_models) and replays the rest in SUMO;
+#: "sumo" replays every class in libsumo (the reference, ~100x slower).
+BACKENDS: tuple[str, ...] = ("auto", "sumo")
+
+
+def fuel_l(trajectories: Trajectories | tuple[np.ndarray, np.ndarray], trace: Trace,
+           classes: Sequence[str], *, step_s: float, backend: str = "auto",
+           net_dir: str | os.PathLike | None = None, until_step: np.ndarray | None = None,
+           density_kg_l: float | Mapping[str, float] | None = None) -> dict[str, np.ndarray]:
+    """Each driver's trip fuel [L] under each SUMO emission class.
+
+    Same arguments and result as :func:`sumo_fuel_l`, plus ``backend`` (see ``BACKENDS``). With
+    "auto" the natively implemented classes never start SUMO; their litres equal the replay's
+    bit for bit (tests/test_sumo_models.py).
+    """
+    if backend not in BACKENDS:
+        raise InputError("emissions backend", f"unknown backend {backend!r}",
+                         f"use one of {', '.join(BACKENDS)}")
+    classes = validate_classes(classes, "fuel_l classes")
+    from ecosumo.sumo_models import native_classes
+
+    native = [c for c in classes if backend == "auto" and c in native_classes()]
+    replay = [c for c in classes if c not in native]
+    out: dict[str, np.ndarray] = {}
+    if native:
+        out.update(native_fuel_l(trajectories, trace, native, step_s=step_s, net_dir=net_dir,
+                                 until_step=until_step, density_kg_l=density_kg_l))
+    if replay:
+        out.update(sumo_fuel_l(trajectories, trace, replay, step_s=step_s, net_dir=net_dir,
+                               until_step=until_step, density_kg_l=density_kg_l))
+    return {c: out[c] for c in classes}
+
+
+def native_fuel_l(trajectories: Trajectories | tuple[np.ndarray, np.ndarray], trace: Trace,
+                  classes: Sequence[str], *, step_s: float,
+                  net_dir: str | os.PathLike | None = None,
+                  until_step: np.ndarray | None = None,
+                  density_kg_l: float | Mapping[str, float] | None = None) -> dict[str, np.ndarray]:
+    """:func:`sumo_fuel_l` computed by ecosumo's re-implementation of SUMO's models, no SUMO run.
+
+    The inputs SUMO's models would see on the replay are rebuilt exactly: speed v[k], acceleration
+    (v[k] - v[k-1]) / dt, and the slope of the replay vehicle's chord on the corridor lane (read
+    from the same network file). Rates are summed step by step in time order, as the replay does.
+    """
+    from ecosumo.sumo_models import fuel_rate_model
+    from ecosumo.sumo_models.geometry import read_lane_shape, vehicle_slope_deg
+
+    speed, pos = _as_arrays(trajectories, step_s)
+    classes = validate_classes(classes, "native_fuel_l classes")
+    n, t = speed.shape
+    until = _until_rows(until_step, n, t, "until_step")
+    step = float(step_s)
+    drift = np.abs(pos[:, 1:] - (pos[:, :-1] + speed[:, 1:] * step))
+    if drift.max() > POSITION_TOL_M:
+        i, k = np.unravel_index(int(drift.argmax()), drift.shape)
+        raise EcosumoError(
+            f"driver {int(i)}'s position at row {int(k) + 1} does not follow from the speeds by "
+            "SUMO's update x[k] = x[k-1] + v[k]*dt (semi-implicit Euler)")
+    offset = _start_offset(pos[:, 0])
+    network = build_corridor_network(trace, 1, start_offset_m=offset, net_dir=net_dir)
+    if float(pos.max()) + offset > network.edge_length_m - 1.0:
+        raise InputError(f"trace {trace.name!r}", f"trajectories reach {pos.max():.1f} m, beyond "
+                         f"the corridor built for the trace ({network.edge_length_m - offset:.1f} m)",
+                         "pass the trace the trajectories were simulated behind")
+    shape = read_lane_shape(network.path, CorridorNetwork.edge_id(0) + "_0")
+    v = speed[:, 1:]
+    accel = (speed[:, 1:] - speed[:, :-1]) / step  # SUMO: SPEED2ACCEL(v - oldV)
+    slope = vehicle_slope_deg(shape, pos[:, 1:] + offset, REPLAY_LENGTH_M)
+    counted = np.arange(1, t)[None, :] <= until[:, None]  # steps 1..until of each window
+    out = {}
+    for cls in classes:
+        rate = np.where(counted, fuel_rate_model(cls)(v, accel, slope), 0.0)
+        total_mg_s = np.cumsum(rate, axis=1)[:, -1]  # sequential, like the replay's running sum
+        out[cls] = total_mg_s * step_s / MG_PER_KG / _density(cls, density_kg_l)
+    return out
+
+
 # --- internals ---------------------------------------------------------------------------------
 def _density(cls: str, density_kg_l: float | Mapping[str, float] | None) -> float:
     if density_kg_l is None:

@@ -223,7 +223,13 @@ def engine_statement(res: Results) -> str:
     what = ENGINE_DESCRIPTIONS.get(res.engine, "an engine unknown to this version of ecosumo")
     out = f"Engine: {res.engine}. The drivers were simulated by {what.format(sumo=sumo)}."
     if res.scenario.get("compare_emissions"):
-        out += " SUMO's emission models are run by SUMO itself (libsumo) on the same trajectories."
+        if res.scenario.get("emission_backend", "sumo") == "sumo":
+            out += (" SUMO's emission models are run by SUMO itself (libsumo) on the same "
+                    "trajectories.")
+        else:
+            out += (" SUMO's emission models are evaluated on the same trajectories by ecosumo's "
+                    "re-implementation of them, which equals libsumo's output bit for bit "
+                    "(tests/test_sumo_models.py); classes without one are run by SUMO itself.")
     return out
 
 

@@ -75,6 +75,7 @@ class Scenario:
     emission_classes: dict = field(default_factory=dict)  # vehicle -> tuple of SUMO classes
     compare_emissions: bool = True
     emission_drivers: int = 0  # compare on the first N drivers (0: all)
+    emission_backend: str = "auto"  # "auto": native where implemented (= SUMO bit for bit); "sumo"
     analysis: AnalysisSpec = AnalysisSpec()
 
     def with_overrides(self, **changes: Any) -> "Scenario":
@@ -249,6 +250,7 @@ def load_scenario(path: str | os.PathLike, *, check_traces: bool = True) -> Scen
                          "write [emissions] with compare = true/false")
     compare = True
     emission_drivers = 0
+    backend = "auto"
     classes: dict[str, tuple[str, ...]] = {}
     for key, value in emissions.items():
         if key == "compare":
@@ -256,6 +258,13 @@ def load_scenario(path: str | os.PathLike, *, check_traces: bool = True) -> Scen
         elif key == "drivers":
             emission_drivers = _check_type(where, "emissions.drivers", value, int)
             _check(where, emission_drivers >= 0, "emissions.drivers", value, "0 compares every driver")
+        elif key == "backend":
+            from ecosumo.emissions import BACKENDS
+
+            backend = _check_type(where, "emissions.backend", value, str)
+            _check(where, backend in BACKENDS, "emissions.backend", value,
+                   "use auto (SUMO's models re-implemented, bit-identical; SUMO replays the rest) "
+                   "or sumo (replay every class in libsumo)")
         elif key == "classes":
             if not isinstance(value, dict):
                 raise InputError(where, "emissions.classes must be a table vehicle = [classes]")
@@ -271,10 +280,10 @@ def load_scenario(path: str | os.PathLike, *, check_traces: bool = True) -> Scen
                 classes[veh] = cls
         else:
             raise InputError(where, f"unknown key emissions.{key}",
-                             "valid keys: compare, drivers, classes")
+                             "valid keys: compare, drivers, classes, backend")
     return Scenario(path=path.resolve(), traffic=tuple(traffic), vehicles=vehicles, ranges=ranges,
                     emission_classes=classes, compare_emissions=compare, analysis=analysis,
-                    emission_drivers=emission_drivers, **study, **req)
+                    emission_drivers=emission_drivers, emission_backend=backend, **study, **req)
 
 
 def _check_analysis(where: str, a: AnalysisSpec) -> None:

@@ -67,7 +67,8 @@ def plan_batches(scenario: Scenario, out_dir: Path, *, save_trajectories: bool =
                     engine=scenario.engine, config=config, vehicles=scenario.vehicles,
                     emission_classes=classes, network_edges=min(size, n_total),
                     save_trajectories=save_trajectories,
-                    emission_drivers=scenario.emission_drivers))
+                    emission_drivers=scenario.emission_drivers,
+                    emission_backend=scenario.emission_backend))
     return tasks
 
 

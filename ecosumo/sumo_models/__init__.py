@@ -1,0 +1,71 @@
+"""SUMO 1.28's emission models re-implemented in numpy (fuel only), equal to SUMO bit for bit.
+
+The study compares the paper's fuel model with SUMO's on every simulated driver. Replaying each
+trajectory in libsumo costs ~1-2 us per driver-step; these vectorised re-implementations cost
+nanoseconds, and tests/test_sumo_models.py (and tests/test_phemlight5_native.py) check them
+against libsumo's ``vehicle.getFuelConsumption`` on real traces, step for step.
+
+``fuel_rate_model(cls)`` returns ``rate(speed_m_s, accel_m_s2, slope_deg) -> mg/s`` for a class
+listed by :func:`native_classes`; the speed, acceleration and slope are those SUMO itself would
+use on the replay (:func:`ecosumo.emissions.fuel_l` computes them). Pure numpy; the coefficients
+are data (``data/sumo_emission_models.toml``, PHEMlight5: SUMO's files in the eclipse-sumo wheel).
+"""
+
+from __future__ import annotations
+
+import functools
+import tomllib
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+from ecosumo.errors import InputError
+from ecosumo.sumo_models import hbefa
+
+MODELS_FILE = Path(__file__).resolve().parent.parent.parent / "data" / "sumo_emission_models.toml"
+#: PHEMlight5 classes with a native implementation (SUMO's data files are read at first use).
+PHEMLIGHT5_CLASSES: tuple[str, ...] = ("PHEMlight5/PC_EU4_G",)
+
+RateModel = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]
+
+
+@functools.cache
+def _models_file() -> dict:
+    with open(MODELS_FILE, "rb") as fh:
+        return tomllib.load(fh)
+
+
+def native_classes() -> tuple[str, ...]:
+    """Emission classes computed natively (the others need SUMO's replay)."""
+    return tuple(_models_file()["classes"]) + _phemlight5_available()
+
+
+@functools.cache
+def _phemlight5_available() -> tuple[str, ...]:
+    try:
+        from ecosumo.sumo_models import phemlight5  # noqa: F401
+    except ImportError:
+        return ()
+    return PHEMLIGHT5_CLASSES
+
+
+@functools.cache
+def fuel_rate_model(cls: str) -> RateModel:
+    """``rate(speed_m_s, accel_m_s2, slope_deg)`` [mg/s] of SUMO class ``cls``."""
+    if cls in _phemlight5_available():
+        from ecosumo.sumo_models.phemlight5 import PHEMlight5Model
+
+        return PHEMlight5Model.load(cls.split("/", 1)[1]).fuel_mg_s
+    data = _models_file()
+    entry = data["classes"].get(cls)
+    if entry is None:
+        raise InputError(str(MODELS_FILE), f"no native model for emission class {cls!r}",
+                         f"native classes: {', '.join(native_classes())}; others are computed "
+                         "by SUMO's replay (emissions backend 'auto' or 'sumo')")
+    compute = {"HBEFA3": hbefa.hbefa3_fuel_mg_s, "HBEFA4": hbefa.hbefa4_fuel_mg_s}[entry["model"]]
+    coast = data["coasting"]
+    return functools.partial(compute, coefficients=tuple(entry["fuel"]),
+                             mass_kg=float(coast["mass_kg"]),
+                             front_area_m2=hbefa.front_area_m2(float(coast["width_m"]),
+                                                               float(coast["height_m"])))

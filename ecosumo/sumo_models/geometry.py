@@ -1,0 +1,69 @@
+"""The slope SUMO 1.28 reports for a vehicle on a lane with 3-D shape points, vectorised.
+
+``vehicle.getSlope`` on our corridor lanes is the angle of the chord from the vehicle's back to its
+front bumper: both lane positions are mapped onto the lane's 3-D polyline (scaled by the ratio of
+the polyline's 3-D length to the lane's length attribute), and the angle is
+``atan2(dz, |dx_horizontal|)`` in degrees. Measured equal to SUMO bit for bit on the corridors of
+real GPS traces (tests/test_sumo_models.py). Only straight lanes along x (ecosumo's corridors).
+"""
+
+from __future__ import annotations
+
+import gzip
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from ecosumo.errors import InputError
+
+
+@dataclass(frozen=True)
+class LaneShape:
+    """A lane's polyline: horizontal coordinate x [m], elevation z [m], and its length attribute."""
+
+    x_m: np.ndarray
+    z_m: np.ndarray
+    length_m: float
+
+    @property
+    def segment_m(self) -> np.ndarray:
+        return np.sqrt(np.diff(self.x_m) ** 2 + np.diff(self.z_m) ** 2)
+
+    def point_at(self, lane_pos_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(x, z) at lane positions [m], interpolated on the segment as SUMO does."""
+        seg = self.segment_m
+        seen = np.concatenate([[0.0], np.cumsum(seg)])
+        geom = np.asarray(lane_pos_m, dtype=float) * (max(0.1, seen[-1]) / self.length_m)
+        i = np.clip(np.searchsorted(seen, geom, side="right") - 1, 0, seg.size - 1)
+        t = (geom - seen[i]) / seg[i]
+        x, z = self.x_m, self.z_m
+        return x[i] + (x[i + 1] - x[i]) * t, z[i] + (z[i + 1] - z[i]) * t
+
+
+_LANE_RE = r'<lane id="{lane}"[^>]*?length="([^"]+)"[^>]*?shape="([^"]+)"'
+
+
+def read_lane_shape(net_path: str | Path, lane_id: str = "e0_0") -> LaneShape:
+    """The shape of one lane of a SUMO network file (.net.xml or .net.xml.gz)."""
+    path = Path(net_path)
+    opener = gzip.open if path.suffix == ".gz" else open
+    with opener(path, "rt", encoding="utf-8") as fh:
+        text = fh.read()
+    m = re.search(_LANE_RE.format(lane=re.escape(lane_id)), text)
+    if m is None:
+        raise InputError(str(path), f"no lane {lane_id!r} with a length and a shape",
+                         "rebuild the corridor network (delete the file; it is a cache)")
+    points = np.array([[float(c) for c in p.split(",")] for p in m.group(2).split()])
+    z = points[:, 2].copy() if points.shape[1] == 3 else np.zeros(len(points))  # 2-D: flat
+    return LaneShape(points[:, 0].copy(), z, float(m.group(1)))
+
+
+def vehicle_slope_deg(shape: LaneShape, front_pos_m, length_m: float) -> np.ndarray:
+    """SUMO's ``vehicle.getSlope`` [deg] for a vehicle of ``length_m`` with its front at lane
+    positions ``front_pos_m`` [m] (the back must be on the lane: front >= length)."""
+    front = np.asarray(front_pos_m, dtype=float)
+    xf, zf = shape.point_at(front)
+    xb, zb = shape.point_at(front - length_m)
+    return np.arctan2(zf - zb, np.abs(xf - xb)) * 180.0 / np.pi
