@@ -52,7 +52,7 @@ def replay(request, tmp_path_factory):
 
 
 def test_native_rates_equal_sumo_step_for_step(replay):
-    trace, traj, step_s, _net_dir, rates = replay
+    _trace, traj, _step_s, _net_dir, rates = replay
     v = traj.speed_m_s[:, 1:]
     for cls in HBEFA:
         rec = rates[cls]
@@ -81,13 +81,16 @@ def test_native_inputs_equal_what_sumo_used(replay):
 
 
 def test_native_trip_fuel_equals_the_replay_bit_for_bit(replay):
+    """Trip litres of every class the shipped vehicles compare (PHEMlight5 included)."""
     trace, traj, step_s, net_dir, _rates = replay
+    classes = HBEFA + ("PHEMlight5/PC_EU4_G",)
+    assert set(classes) <= set(sumo_models.native_classes())
     until = np.linspace(0, traj.speed_m_s.shape[1] - 1, traj.speed_m_s.shape[0]).astype(np.int64)
-    native = em.fuel_l(traj, trace, HBEFA, step_s=step_s, backend="auto", net_dir=net_dir,
+    native = em.fuel_l(traj, trace, classes, step_s=step_s, backend="auto", net_dir=net_dir,
                        until_step=until)
-    sumo = em.fuel_l(traj, trace, HBEFA, step_s=step_s, backend="sumo", net_dir=net_dir,
+    sumo = em.fuel_l(traj, trace, classes, step_s=step_s, backend="sumo", net_dir=net_dir,
                      until_step=until)
-    for cls in HBEFA:
+    for cls in classes:
         assert np.array_equal(native[cls], sumo[cls]), cls
         assert native[cls][0] == 0.0 and (native[cls][1:] > 0).all()  # window 0 is empty
 
