@@ -79,6 +79,31 @@ def test_bias_corrected_estimator_can_be_negative_but_v_statistic_cannot():
                                          abs=1e-12)  # fast vs naive algorithm: rounding only
 
 
+@pytest.mark.parametrize("n", [4, 5, 50, 1000, 4000])
+def test_kernel_equals_dcor_mergesort_also_under_permutation_and_ties(n):
+    from ecosumo.analysis._dcov_kernel import u_dcov, u_dcov_permuted
+
+    rng = np.random.default_rng(n)
+    x = rng.uniform(0.2, 2.0, n)
+    y = 0.4 + 0.02 * np.sin(3 * x) + rng.normal(0.0, 0.002, n)  # fuel-like: small, offset
+    tied = np.round(x, 1), np.round(y, 2)  # many equal values in both variables
+    for a, b in [(x, y), tied, (x, x)]:
+        ref = dcor.u_distance_covariance_sqr(a, b, method="mergesort")
+        # different summation order (Fenwick tree vs merge sort): rounding, ~1e-13 relative
+        assert u_dcov(a, b) == pytest.approx(ref, rel=1e-10, abs=1e-18)
+        assert bias_corrected_dcor_sqr(a, b) == pytest.approx(
+            dcor.u_distance_correlation_sqr(a, b, method="mergesort"), rel=1e-10, abs=1e-14)
+    perms = np.stack([rng.permutation(n) for _ in range(20)])
+    ref = [dcor.u_distance_covariance_sqr(x, np.ascontiguousarray(y[p]), method="mergesort")
+           for p in perms]
+    # Permuted data are independent: the statistic (~1e-6) is a difference of terms ~1e3 times
+    # larger, so both implementations carry rounding of ~1e-15 absolute. Scale: the product of
+    # the marginal covariances (what the correlation divides by); 1e-9 of it is far below the
+    # spread of the permutation distribution.
+    scale = np.sqrt(u_dcov(x, x) * u_dcov(y, y))
+    np.testing.assert_allclose(u_dcov_permuted(x, y, perms), ref, rtol=0, atol=1e-9 * scale)
+
+
 def test_permutation_pvalue_agrees_with_dcor_matrix_test():
     rng = np.random.default_rng(14)
     x = rng.uniform(size=200)

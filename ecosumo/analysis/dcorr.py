@@ -10,21 +10,20 @@ distance correlation of Eq. (8) can never give: it is a square root of a non-neg
 numbers are therefore the *bias-corrected squared* distance correlation R*_n of Székely & Rizzo
 (2013, 2014), an unbiased-type (U-centred) estimator of dCor^2 that is about 0 (and can be slightly
 negative) for independent samples and equals 1 for a linear relation. Every ``dcor`` value returned
-here is that estimator, ``dcor.u_distance_correlation_sqr``.
+here is that estimator (equal to ``dcor.u_distance_correlation_sqr`` to rounding).
 
 Cost
 ----
-Both variables are 1-D, so the estimator uses dcor's O(n log n) merge-sort algorithm and O(n)
-memory (about 0.6 ms at n = 1,000 and 8 ms at n = 10,000 on one core). The p-value is a
-permutation test: the fuel vector is shuffled ``num_resamples`` times and the bias-corrected
-distance covariance is recomputed each time, so the test costs ``num_resamples`` estimator
-evaluations per parameter, O(R n log n) time and O(n) memory (R = 999: 0.6-0.8 s per parameter
-at n = 1,000, 8-9 s at n = 10,000). ``dcor.independence.distance_covariance_test`` does the
-same test on n x n matrices (O(R n^2) time, O(n^2) memory: 4.6 s at n = 1,000, two 800 MB
-matrices at n = 10,000), so it is not used.
+Both variables are 1-D, so the estimator is O(n log n) time and O(n) memory: one sort and prefix
+sums give the row sums, a Fenwick tree the cross term (``ecosumo.analysis._dcov_kernel``, numba,
+cached on disk). The p-value is a permutation test: the fuel vector is shuffled
+``num_resamples`` times and the bias-corrected distance covariance recomputed each time; x is
+sorted and y ranked once for all permutations, so R = 499 permutations at n = 1,000 take ~15 ms.
 
-``import dcor`` JIT-compiles its kernels with numba (about 10 s per process on our machine), so
-dcor is imported on first use, not when ``ecosumo.analysis`` is imported.
+The numbers equal ``dcor.u_distance_correlation_sqr`` (the package of Ramos-Carreno & Torrecilla,
+merge-sort method) to rounding, ~1e-13 relative (tests/test_analysis.py). dcor is not imported
+at run time: its import JIT-compiles kernels that miss numba's cache every time (~5 s per
+process, dcor 0.7), which every statistics worker of a study would pay.
 """
 
 from __future__ import annotations
@@ -37,8 +36,10 @@ import numpy as np
 
 from ecosumo.errors import InputError
 
-#: dcor's O(n log n) algorithm for two 1-D variables.
+#: dcor's O(n log n) algorithm for two 1-D variables (the reference the tests compare with).
 FAST_METHOD = "mergesort"
+#: Permutations evaluated per kernel call (bounds the [chunk, n] index array).
+PERMUTATION_CHUNK = 128
 #: The significance level of Ma & Wang's Table 3 ("p < 0.05 in blue").
 ALPHA_PAPER = 0.05
 #: Smallest sample the bias-corrected estimator accepts (it divides by n - 3).
@@ -46,11 +47,18 @@ MIN_SAMPLES = 4
 
 
 def _dcor() -> ModuleType:
-    """dcor, imported on first use: its import JIT-compiles with numba (~10 s), which users of
-    the rest of ``ecosumo.analysis`` (quintic, GPR, KL) should not pay."""
+    """dcor, the reference implementation (tests); its import JIT-compiles for ~5 s."""
     import dcor
 
     return dcor
+
+
+def _u_dcor_sqr(x: np.ndarray, y: np.ndarray) -> float:
+    """R*_n from the three bias-corrected covariances (0 if either variable is constant)."""
+    from ecosumo.analysis._dcov_kernel import u_dcov
+
+    denom = u_dcov(x, x) * u_dcov(y, y)
+    return float(u_dcov(x, y) / np.sqrt(denom)) if denom > 0 else 0.0
 
 
 def _as_1d(values, where: str) -> np.ndarray:
@@ -88,12 +96,12 @@ def bias_corrected_dcor_sqr(x, y) -> float:
     Returns
     -------
     float
-        R*_n [-]; ``dcor.u_distance_correlation_sqr`` with the O(n log n) merge-sort method.
+        R*_n [-]; equals ``dcor.u_distance_correlation_sqr`` to rounding.
     """
     x = _as_1d(x, "bias_corrected_dcor_sqr: x")
     y = _as_1d(y, "bias_corrected_dcor_sqr: y")
     _check_pair(x, y, "bias_corrected_dcor_sqr")
-    return float(_dcor().u_distance_correlation_sqr(x, y, method=FAST_METHOD))  # Eqs. (8)-(9)
+    return _u_dcor_sqr(x, y)  # Eqs. (8)-(9)
 
 
 def _stream_for(name: str, seed: int) -> np.random.Generator:
@@ -136,14 +144,16 @@ def dcor_permutation_pvalue(x, y, *, num_resamples: int = 999,
     if int(num_resamples) < 1:
         raise InputError("dcor_permutation_pvalue: num_resamples", f"got {num_resamples}",
                          "use at least 1 (999 for a publishable p-value)")
+    from ecosumo.analysis._dcov_kernel import u_dcov, u_dcov_permuted
+
     gen = rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
-    u_dcov_sqr = _dcor().u_distance_covariance_sqr
-    observed = float(u_dcov_sqr(x, y, method=FAST_METHOD))
+    observed = float(u_dcov(x, y))
     n_extreme = 0
-    for _ in range(int(num_resamples)):
-        y_perm = np.ascontiguousarray(y[gen.permutation(y.size)])
-        if u_dcov_sqr(x, y_perm, method=FAST_METHOD) >= observed:
-            n_extreme += 1
+    left = int(num_resamples)
+    while left > 0:  # the same permutations, in the same order, as one gen.permutation each
+        perms = np.stack([gen.permutation(y.size) for _ in range(min(left, PERMUTATION_CHUNK))])
+        n_extreme += int(np.count_nonzero(u_dcov_permuted(x, y, perms) >= observed))
+        left -= perms.shape[0]
     return observed, (n_extreme + 1.0) / (int(num_resamples) + 1.0)
 
 
@@ -179,7 +189,7 @@ def dcor_table(params: Mapping[str, np.ndarray], fuel, *, num_resamples: int = 9
     for name, values in params.items():
         x = _as_1d(values, f"dcor_table: params[{name!r}]")
         _check_pair(x, fuel, f"dcor_table: params[{name!r}]")
-        r_xy = float(_dcor().u_distance_correlation_sqr(x, fuel, method=FAST_METHOD))  # Eq. (8)
+        r_xy = _u_dcor_sqr(x, fuel)  # Eq. (8)
         _, p_value = dcor_permutation_pvalue(x, fuel, num_resamples=num_resamples,
                                              rng=_stream_for(name, seed))
         rows.append({"parameter": name, "dcor": r_xy, "p_value": p_value, "n": int(x.size),
@@ -215,9 +225,7 @@ def dcor_convergence(params: Mapping[str, np.ndarray], fuel,
     for name, values in params.items():
         x = _as_1d(values, f"dcor_convergence: params[{name!r}]")
         _check_pair(x, fuel, f"dcor_convergence: params[{name!r}]")
-        out[name] = np.array([
-            _dcor().u_distance_correlation_sqr(x[:n], fuel[:n], method=FAST_METHOD)
-            for n in sizes_arr], dtype=float)
+        out[name] = np.array([_u_dcor_sqr(x[:n], fuel[:n]) for n in sizes_arr], dtype=float)
     return out
 
 
