@@ -109,15 +109,8 @@ def u_dcov_from_terms(s1, s2, s3, n):
 @njit(cache=True, nogil=True)
 def u_dcov(x, y):
     """Bias-corrected squared distance covariance of 1-D x and y (centred internally)."""
-    xc = x - x.mean()
-    yc = y - y.mean()
-    ox = np.argsort(xc, kind="mergesort")
-    oy = np.argsort(yc, kind="mergesort")
-    ax = row_sums(xc, ox)
-    by = row_sums(yc, oy)
-    ranks_of = _dense_ranks(yc, oy)
-    s1 = 2.0 * cross_sum(xc[ox], yc[ox], ranks_of[ox], ranks_of.max() + 1)
-    return u_dcov_from_terms(s1, np.dot(ax, by), ax.sum() * by.sum(), x.size)
+    identity = np.arange(x.size).reshape(1, x.size)
+    return u_dcov_permuted(x, y, identity)[0]
 
 
 @njit(cache=True, nogil=True)
