@@ -233,6 +233,27 @@ def test_fast_matern_terms_match_sklearn_kernel(ard):
     np.testing.assert_allclose(noise_var * np.eye(25), grad_ref[:, :, -1], rtol=0, atol=1e-15)
 
 
+@pytest.mark.parametrize("ard", [False, True])
+@pytest.mark.parametrize("basis", ["none", "constant", "linear"])
+def test_fast_objective_equals_the_reference_likelihood_and_gradient(ard, basis):
+    """The numba/LAPACK objective L-BFGS-B sees = _posterior on _Matern52Terms (which is tested
+    against scikit-learn above), value and gradient, to rounding."""
+    from ecosumo.analysis.gpr import _FastObjective, _posterior, basis_matrix
+
+    rng = np.random.default_rng(21)
+    x = rng.normal(size=(120, 3))
+    y = np.sin(x[:, 0]) + 0.3 * x[:, 1] + 0.1 * rng.normal(size=120)
+    h = basis_matrix(x, basis)
+    theta = make_kernel(3, ard=ard).theta + rng.normal(0.0, 0.4, 3 + 2 * ard)
+    post = _posterior(*_Matern52Terms(x, ard)(theta, eval_gradient=True), y, h)
+    objective = _FastObjective(x, y, h, ard)
+    for _ in range(2):  # buffers are reused between calls
+        value, grad = objective(theta)
+        # different summation order (one pass over the lower triangle vs dense matrices)
+        assert value == pytest.approx(-post.lml, rel=1e-12)
+        np.testing.assert_allclose(grad, -post.grad, rtol=1e-9, atol=1e-9)
+
+
 def _matern52(x1: np.ndarray, x2: np.ndarray, sigma_f: float, sigma_l: float) -> np.ndarray:
     """Eq. (16) written out directly."""
     r = np.sqrt(((x1[:, None, :] - x2[None, :, :]) ** 2).sum(axis=-1))

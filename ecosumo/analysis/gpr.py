@@ -194,6 +194,51 @@ def _posterior(k_mat: np.ndarray, grads: list | None, noise_var: float, y_std: n
     return _Posterior(lml=float(lml), grad=grad, chol=chol, beta=beta, alpha=alpha)
 
 
+class _FastObjective:
+    """-Eq. (19) and its gradient at theta, for L-BFGS-B: the numba passes of
+    ``ecosumo.analysis._gpr_kernel`` around LAPACK potrf/potri, buffers reused across calls.
+    Equals ``_posterior(*_Matern52Terms(...)(theta, True), ...)`` to rounding (tested)."""
+
+    def __init__(self, x_std: np.ndarray, y_std: np.ndarray, h: np.ndarray, ard: bool) -> None:
+        self.x = np.ascontiguousarray(x_std, dtype=float)
+        self.y, self.h, self.ard = y_std, h, ard
+        n = self.x.shape[0]
+        self.k = np.zeros((n, n), order="F")  # potrf works in place on a Fortran array
+        self.su = np.empty((n, n))
+        self.e = np.empty((n, n))
+
+    def __call__(self, theta: np.ndarray) -> tuple[float, np.ndarray]:
+        from ecosumo.analysis import _gpr_kernel
+
+        signal_var, noise_var = np.exp(theta[0]), np.exp(theta[-1])
+        inv_length = 1.0 / np.broadcast_to(np.exp(theta[1:-1]), (self.x.shape[1],))
+        inv_length = np.ascontiguousarray(inv_length)
+        k = self.k
+        _gpr_kernel.matern52_lower(self.x, inv_length, signal_var, noise_var + JITTER, k.T,
+                                   self.su, self.e)  # k.T: C view of the Fortran buffer; fill
+        chol, info = lapack.dpotrf(k, lower=0, overwrite_a=1, clean=0)  # its upper = our lower
+        if info != 0:
+            return 1e25, np.zeros_like(theta)
+        if self.h.shape[1]:
+            ki_h, _ = lapack.dpotrs(chol, self.h, lower=0)  # Ky^-1 H from the factor in place
+            beta = np.linalg.solve(self.h.T @ ki_h, ki_h.T @ self.y)  # GLS beta_hat, Eq. (19)
+            resid = self.y - self.h @ beta
+        else:
+            resid = self.y
+        alpha, _ = lapack.dpotrs(chol, resid, lower=0)
+        n = self.y.size
+        lml = (-0.5 * resid @ alpha - np.log(np.diag(chol)).sum()
+               - 0.5 * n * np.log(2.0 * np.pi))
+        k_inv, info = lapack.dpotri(chol, lower=0, overwrite_c=1)  # upper of F = lower of C
+        if info != 0:
+            return 1e25, np.zeros_like(theta)
+        grad = np.empty(theta.size)
+        _gpr_kernel.gradient_sums(self.x, inv_length, signal_var, self.su, self.e, k_inv.T,
+                                  alpha, self.ard, grad[:-1])
+        grad[-1] = 0.5 * noise_var * (alpha @ alpha - np.trace(k_inv))
+        return -float(lml), -grad
+
+
 def profiled_log_marginal_likelihood(kernel: Kernel, x_std: np.ndarray, y_std: np.ndarray,
                                      basis: str = "linear") -> tuple[float, np.ndarray]:
     """Eq. (19) maximised over beta, at the kernel's current hyperparameters (standardised data).
@@ -382,12 +427,7 @@ def _fit_gpr(x, y, *, basis: str, ard: bool, n_restarts: int, seed: int,
     bounds = kernel0.bounds
 
     terms = _Matern52Terms(x_std, ard)
-
-    def objective(theta: np.ndarray) -> tuple[float, np.ndarray]:
-        post = _posterior(*terms(theta, eval_gradient=True), y_std, h)
-        if post is None:
-            return 1e25, np.zeros_like(theta)
-        return -post.lml, -post.grad
+    objective = _FastObjective(x_std, y_std, h, ard)
 
     rng = np.random.default_rng(seed)
     first = kernel0.theta if theta0 is None else np.clip(np.asarray(theta0, float),
