@@ -251,7 +251,7 @@ def native_fuel_l(trajectories: Trajectories | tuple[np.ndarray, np.ndarray], tr
     (v[k] - v[k-1]) / dt, and the slope of the replay vehicle's chord on the corridor lane (read
     from the same network file). Rates are summed step by step in time order, as the replay does.
     """
-    from ecosumo.sumo_models import fuel_rate_model
+    from ecosumo.sumo_models import native_model
     from ecosumo.sumo_models.geometry import read_lane_shape, vehicle_slope_deg
 
     speed, pos = _as_arrays(trajectories, step_s)
@@ -272,14 +272,12 @@ def native_fuel_l(trajectories: Trajectories | tuple[np.ndarray, np.ndarray], tr
                          f"the corridor built for the trace ({network.edge_length_m - offset:.1f} m)",
                          "pass the trace the trajectories were simulated behind")
     shape = read_lane_shape(network.path, CorridorNetwork.edge_id(0) + "_0")
-    v = speed[:, 1:]
+    v = np.ascontiguousarray(speed[:, 1:])
     accel = (speed[:, 1:] - speed[:, :-1]) / step  # SUMO: SPEED2ACCEL(v - oldV)
     slope = vehicle_slope_deg(shape, pos[:, 1:] + offset, REPLAY_LENGTH_M)
-    counted = np.arange(1, t)[None, :] <= until[:, None]  # steps 1..until of each window
     out = {}
-    for cls in classes:
-        rate = np.where(counted, fuel_rate_model(cls)(v, accel, slope), 0.0)
-        total_mg_s = np.cumsum(rate, axis=1)[:, -1]  # sequential, like the replay's running sum
+    for cls in classes:  # steps 1..until of each window, summed in time order like the replay
+        total_mg_s = native_model(cls).trip_sum_mg_s(v, accel, slope, until)
         out[cls] = total_mg_s * step_s / MG_PER_KG / _density(cls, density_kg_l)
     return out
 

@@ -11,10 +11,14 @@ step, for class PHEMlight5/PC_EU4_G. Trajectories:
   acceleration bursts beyond what the engine can deliver (SUMO then limits the acceleration).
 
 Exact equality is the point: the native model is claimed to be SUMO's, not an approximation.
+``fuel_mg_s`` (the numba kernel) and ``fuel_mg_s_reference`` (numpy) are both compared with
+SUMO, and with each other on a million random inputs and on edited classes that reach the
+kernel's other branches; ``trip_sum_mg_s`` with the cumulative sum of the reference rates.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import shutil
@@ -29,7 +33,12 @@ from ecosumo.engines import fast
 from ecosumo.engines.base import LEADER_DEPART_POS_M, Drivers, EngineConfig
 from ecosumo.errors import InputError
 from ecosumo.scenario import TABLE1_RANGES
-from ecosumo.sumo_models.phemlight5 import PHEMlight5Model, _libm_pow_int
+from ecosumo.sumo_models import _phemlight5_kernel as kernel
+from ecosumo.sumo_models.phemlight5 import (
+    COASTING_FULL_SPEED_M_S,
+    PHEMlight5Model,
+    _libm_pow_int,
+)
 from ecosumo.traces.io import leader_trace
 
 DATA = Path(__file__).resolve().parent.parent / "data"
@@ -85,6 +94,14 @@ def test_followers_equal_sumo_bit_for_bit(model, replay):
     v, a, slope, want = traj.speed_m_s, rec["accel_m_s2"], rec["slope_deg"], rec["fuel_mg_s"]
     got = model.fuel_mg_s(v, a, slope)  # every row, the insertion row 0 included
     assert np.array_equal(got, want), np.abs(got - want).max()
+    assert np.array_equal(model.fuel_mg_s_reference(v, a, slope), want)
+    # the trip sums, as the replay sums the rates (sequentially, from 0)
+    n_steps = np.r_[0, 1, np.random.default_rng(5).integers(2, v.shape[1], v.shape[0] - 3),
+                    v.shape[1]][: v.shape[0]]
+    sums = model.trip_sum_mg_s(v, a, slope, n_steps)
+    want_sums = np.where(n_steps > 0, np.cumsum(want, axis=1)[np.arange(v.shape[0]),
+                                                              np.maximum(n_steps - 1, 0)], 0.0)
+    assert np.array_equal(sums, want_sums)
     # the data exercise every branch: idling (v = 0 and 0 < v <= 0.5 m/s), coasting zeros,
     # burning, and below 10 km/h the scaled-down coasting threshold
     moving = v > 0.5
@@ -122,6 +139,7 @@ def test_coasting_threshold_uses_sin_of_slope(model, tmp_path_factory):
     v, a, s, want = speed, rec["accel_m_s2"], rec["slope_deg"], rec["fuel_mg_s"]
     got = model.fuel_mg_s(v, a, s)
     assert np.array_equal(got, want), np.abs(got - want).max()
+    assert np.array_equal(model.fuel_mg_s_reference(v, a, s), want)
     moving = v > 0.5
     coast_sin = a < model.coasting_decel_m_s2(v, s)
     coast_tan = a < model.coasting_decel_m_s2(v, tan_equiv(s))
@@ -148,6 +166,7 @@ def test_full_load_limits_acceleration(model, tmp_path_factory):
     a, s, want = rec["accel_m_s2"], rec["slope_deg"], rec["fuel_mg_s"]
     got = model.fuel_mg_s(speed, a, s)
     assert np.array_equal(got, want), np.abs(got - want).max()
+    assert np.array_equal(model.fuel_mg_s_reference(speed, a, s), want)
     limited = a > model.max_accel_m_s2(speed, s)
     assert limited.sum() > 100  # the limit was exercised, at low and high speed
     assert limited[base < 3].any() and limited[base > 20].any()
@@ -159,6 +178,8 @@ def test_scalars_and_broadcasting(model):
     assert rates.shape == (5, 3)
     assert model.fuel_mg_s(20.0, 0.8, 1.5).shape == ()
     assert model.fuel_mg_s(20.0, 0.8, 1.5) == rates[3, 2]
+    assert np.array_equal(model.fuel_mg_s_reference(v[:, None], np.array([-1.0, 0.0, 0.8]), 1.5),
+                          rates)
     # idling (v <= 0.5 m/s): the idle row of PC_EU4_G_FC.csv, 10.187415005433 g/h per kW rated,
     # times the rated 84 kW, in mg/s (exact: the same operations as SUMO's)
     assert np.all(rates[:2] == 10.187415005433 * 84.0 / 3600 * 1000)
@@ -172,6 +193,124 @@ def test_libm_pow_is_the_c_library_pow():
     for exponent in (3, 4):
         want = np.array([math.pow(t, exponent) for t in x.tolist()])
         assert np.array_equal(_libm_pow_int(x, exponent), want), exponent
+
+
+def random_inputs(n, seed):
+    """v in [0, 45] m/s, a in [-8, 5] m/s2, slope in [-8, 8] deg; 5 % exact zeros of v and of
+    a, plus the table and branch edges of PC_EU4_G (idle limit, 10 km/h, full-load speeds,
+    transmission speeds)."""
+    rng = np.random.default_rng(seed)
+    v = rng.uniform(0.0, 45.0, n)
+    a = rng.uniform(-8.0, 5.0, n)
+    slope = rng.uniform(-8.0, 8.0, n)
+    v[rng.random(n) < 0.05] = 0.0
+    a[rng.random(n) < 0.05] = 0.0
+    edges = np.r_[0.5, np.nextafter(0.5, 1), COASTING_FULL_SPEED_M_S, 1.0 / 0.72, 33.0 / 3.6,
+                  11.16190393, 29.4354388, 50.35082666, 70.24261906, 250.0 / 3.6]
+    v[: edges.size * 20] = np.repeat(edges, 20)
+    return v, a, slope
+
+
+def test_kernel_equals_reference_on_random_inputs(model):
+    v, a, slope = random_inputs(1_000_000, seed=11)
+    want = model.fuel_mg_s_reference(v, a, slope)
+    assert np.array_equal(model.fuel_mg_s(v, a, slope), want)
+    # what the sample covers: idling, coasting and burning, at and above 10 km/h
+    moving = v > 0.5
+    assert (moving & (want == 0)).mean() > 0.3 and (want > 0).mean() > 0.3
+    assert (moving & (v < COASTING_FULL_SPEED_M_S) & (want == 0)).sum() > 1000
+
+
+def test_kernel_equals_reference_on_non_finite_and_extreme_inputs(model):
+    grid = np.meshgrid([np.nan, np.inf, -np.inf, 0.0, -0.0, 0.3, 5.0, 20.0, 1e6, -3.0],
+                       [np.nan, np.inf, -np.inf, 0.0, -1.0, 2.0, -20.0],
+                       [np.nan, np.inf, -np.inf, 0.0, 3.0, -3.0, 89.0, 1e5])
+    with np.errstate(all="ignore"):
+        want = model.fuel_mg_s_reference(*grid)
+    assert np.isnan(want).any()  # the grid reaches NaN results
+    assert np.array_equal(model.fuel_mg_s(*grid), want, equal_nan=True)
+
+
+def test_kernel_equals_reference_at_the_coasting_threshold(model):
+    """Accelerations at the coasting threshold and one or a few ulp either side: the kernel's
+    threshold bounds must leave these to the exact threshold, which must tie-break as the
+    reference does (a < threshold coasts)."""
+    rng = np.random.default_rng(12)
+    v = np.r_[rng.uniform(0.6, 45.0, 20_000), rng.uniform(0.6, COASTING_FULL_SPEED_M_S, 5_000)]
+    slope = rng.uniform(-8.0, 8.0, v.size)
+    decel = model.coasting_decel_m_s2(v, slope)
+    a = np.concatenate([decel, np.nextafter(decel, -np.inf), np.nextafter(decel, np.inf),
+                        decel - 4 * np.spacing(decel), decel + 4 * np.spacing(np.abs(decel))])
+    v, slope = np.tile(v, 5), np.tile(slope, 5)
+    want = model.fuel_mg_s_reference(v, a, slope)
+    assert np.array_equal(model.fuel_mg_s(v, a, slope), want)
+    # one ulp below the threshold it coasts; at the threshold it burns (the other 14 % lie
+    # below the FC table's lowest power, where the table gives 0 g/h)
+    n = decel.size
+    assert np.all(want[n:2 * n] == 0) and (want[:n] > 0).mean() > 0.8
+
+
+@pytest.mark.parametrize("edit", [
+    {},  # the other PHEMlight5 class of the SUMO wheel, below
+    {"rolling_resistance": (0.009, 6e-5, 1e-4, 2e-5, 1e-6)},  # f2..f4: pow in the kernel
+    {"drag_power_norm": "positive"},  # a drag curve > 0 disables the threshold bounds
+    {"fc_power_norm": np.array([0.5]), "fc_g_h_per_kw": np.array([200.0])},  # one-row FC
+], ids=["PC_EU4_D_MW", "f2-f4", "drag>0", "one-row-FC"])
+def test_kernel_equals_reference_on_other_classes(model, edit):
+    if not edit:
+        other = PHEMlight5Model.load("PC_EU4_D_MW")
+    else:
+        if edit.get("drag_power_norm") == "positive":
+            edit = {"drag_power_norm": model.drag_power_norm + 0.02}
+        other = dataclasses.replace(model, **edit)
+    assert other.kernel_params[0].coasting_bounds_valid == ("drag_power_norm" not in edit)
+    v, a, slope = random_inputs(100_000, seed=13)
+    want = other.fuel_mg_s_reference(v, a, slope)
+    assert np.array_equal(other.fuel_mg_s(v, a, slope), want)
+
+
+def test_trip_sum_is_the_sequential_sum_of_the_rates(model):
+    v, a, slope = (x.reshape(500, 400) for x in random_inputs(200_000, seed=14))
+    n_steps = np.random.default_rng(15).integers(0, 401, 500)
+    n_steps[:3] = (0, 1, 400)
+    rates = model.fuel_mg_s_reference(v, a, slope)
+    cumulative = np.cumsum(rates, axis=1)  # sequential, like s = 0; s += r_0; s += r_1 ...
+    want = np.where(n_steps > 0, cumulative[np.arange(500), np.maximum(n_steps - 1, 0)], 0.0)
+    assert np.array_equal(model.trip_sum_mg_s(v, a, slope, n_steps), want)
+    # columns from n_steps on are never read: NaN there changes nothing
+    masked = [x.copy() for x in (v, a, slope)]
+    for x in masked:
+        x[np.arange(400) >= n_steps[:, None]] = np.nan
+    assert np.array_equal(model.trip_sum_mg_s(*masked, n_steps), want)
+    # Fortran-order and float32 inputs are copied, not misread
+    assert np.array_equal(model.trip_sum_mg_s(np.asfortranarray(v), a, slope, n_steps), want)
+    with pytest.raises(InputError, match="2-D arrays of one shape"):
+        model.trip_sum_mg_s(v[:, :10], a, slope, n_steps)
+    with pytest.raises(InputError, match="between 0 and 400"):
+        model.trip_sum_mg_s(v, a, slope, np.r_[n_steps[:-1], 401])
+
+
+def test_numba_pow_and_sin_are_the_c_library_functions():
+    """numba's math.pow(x, 3.0) / x ** 4.0 call the C library's pow (LLVM does not expand
+    them into products), and so does the kernel's certified pow; numba's math.sin is the C
+    library's sin, which on road slopes gives numpy.sin's bits (the reference's)."""
+    rng = np.random.default_rng(16)
+    x = np.r_[rng.uniform(0.0, 50.0, 200_000), rng.uniform(-2.0, 2.0, 20_000),
+              10.0 ** rng.uniform(-75, 75, 20_000), 0.0, -0.0, 1.0, 2.0, 0.5, np.inf, np.nan]
+    out = np.empty_like(x)
+    for exponent in (3.0, 4.0):
+        want = np.array([math.pow(t, exponent) for t in x.tolist()])
+        naive = x * x * x if exponent == 3.0 else (x * x) * (x * x)
+        assert (want != naive)[np.isfinite(x)].mean() > 0.1  # where products would be wrong
+        for certified in (False, True):
+            kernel.pow_array(x, exponent, certified, out)
+            assert np.array_equal(out, want, equal_nan=True), (exponent, certified)
+    radians = np.r_[rng.uniform(-8.0, 8.0, 200_000), rng.uniform(-90.0, 90.0, 20_000)] \
+        * math.pi / 180.0
+    out = np.empty_like(radians)
+    kernel.sin_array(radians, out)
+    assert np.array_equal(out, [math.sin(t) for t in radians.tolist()])
+    assert np.array_equal(out, np.sin(radians))
 
 
 def test_unknown_class_names_directory_and_choices(model):

@@ -1,6 +1,6 @@
 """Numba kernel of SUMO 1.28's IDM follower step (MSCFModel_IDM::_v, MSCFModel::finalizeSpeed).
 
-Pure numerics: arrays in, arrays out, nothing imported from the rest of the package. The C++
+Pure numerics: arrays in, arrays out; from the package only the shared LLVM intrinsics. The C++
 this mirrors, operation by operation (the order of floating-point operations is kept, so results
 are bit for bit SUMO's; see ``ecosumo.engines.fast`` for what was verified):
 
@@ -27,9 +27,11 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from llvmlite import ir
-from numba import njit, types
-from numba.extending import intrinsic
+from numba import njit
+
+from ecosumo._intrinsics import bits_float as _bits_float
+from ecosumo._intrinsics import float_bits as _float_bits
+from ecosumo._intrinsics import fma as _fma
 
 #: SUMO's NUMERICAL_EPS (src/utils/common/StdDefs.h) [m or m/s].
 NUMERICAL_EPS = 0.001
@@ -41,39 +43,6 @@ POW_MARGIN_ULP = 0.485
 POW_MARGIN_SMALL_ULP = 0.455
 POW_MARGIN_SMALL_X = 1e-3
 _MANTISSA = (1 << 52) - 1
-
-
-@intrinsic
-def _fma(typingctx, x, y, z):
-    """x*y + z with one rounding (llvm.fma: an FMA instruction, or libm's fma without one)."""
-    sig = types.float64(types.float64, types.float64, types.float64)
-
-    def codegen(context, builder, signature, args):
-        d = ir.DoubleType()
-        fn = builder.module.declare_intrinsic("llvm.fma", [d], ir.FunctionType(d, [d, d, d]))
-        return builder.call(fn, args)
-
-    return sig, codegen
-
-
-@intrinsic
-def _float_bits(typingctx, x):
-    sig = types.int64(types.float64)
-
-    def codegen(context, builder, signature, args):
-        return builder.bitcast(args[0], ir.IntType(64))
-
-    return sig, codegen
-
-
-@intrinsic
-def _bits_float(typingctx, n):
-    sig = types.float64(types.int64)
-
-    def codegen(context, builder, signature, args):
-        return builder.bitcast(args[0], ir.DoubleType())
-
-    return sig, codegen
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")

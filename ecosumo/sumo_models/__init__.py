@@ -51,21 +51,26 @@ def _phemlight5_available() -> tuple[str, ...]:
 
 
 @functools.cache
-def fuel_rate_model(cls: str) -> RateModel:
-    """``rate(speed_m_s, accel_m_s2, slope_deg)`` [mg/s] of SUMO class ``cls``."""
+def native_model(cls: str):
+    """The model object of SUMO class ``cls``: ``fuel_mg_s(v, a, slope)`` element-wise [mg/s] and
+    ``trip_sum_mg_s(v, a, slope, n_steps)`` (rates of each row summed in time order)."""
     if cls in _phemlight5_available():
         from ecosumo.sumo_models.phemlight5 import PHEMlight5Model
 
-        return PHEMlight5Model.load(cls.split("/", 1)[1]).fuel_mg_s
+        return PHEMlight5Model.load(cls.split("/", 1)[1])
     data = _models_file()
     entry = data["classes"].get(cls)
     if entry is None:
         raise InputError(str(MODELS_FILE), f"no native model for emission class {cls!r}",
                          f"native classes: {', '.join(native_classes())}; others are computed "
                          "by SUMO's replay (emissions backend 'auto' or 'sumo')")
-    compute = {"HBEFA3": hbefa.hbefa3_fuel_mg_s, "HBEFA4": hbefa.hbefa4_fuel_mg_s}[entry["model"]]
     coast = data["coasting"]
-    return functools.partial(compute, coefficients=tuple(entry["fuel"]),
-                             mass_kg=float(coast["mass_kg"]),
-                             front_area_m2=hbefa.front_area_m2(float(coast["width_m"]),
-                                                               float(coast["height_m"])))
+    model = {"HBEFA3": 3, "HBEFA4": 4}[entry["model"]]
+    return hbefa.HBEFAModel(model, entry["fuel"], mass_kg=float(coast["mass_kg"]),
+                            front_area_m2=hbefa.front_area_m2(float(coast["width_m"]),
+                                                              float(coast["height_m"])))
+
+
+def fuel_rate_model(cls: str) -> RateModel:
+    """``rate(speed_m_s, accel_m_s2, slope_deg)`` [mg/s] of SUMO class ``cls``."""
+    return native_model(cls).fuel_mg_s

@@ -27,20 +27,6 @@ class LaneShape:
     z_m: np.ndarray
     length_m: float
 
-    @property
-    def segment_m(self) -> np.ndarray:
-        return np.sqrt(np.diff(self.x_m) ** 2 + np.diff(self.z_m) ** 2)
-
-    def point_at(self, lane_pos_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(x, z) at lane positions [m], interpolated on the segment as SUMO does."""
-        seg = self.segment_m
-        seen = np.concatenate([[0.0], np.cumsum(seg)])
-        geom = np.asarray(lane_pos_m, dtype=float) * (max(0.1, seen[-1]) / self.length_m)
-        i = np.clip(np.searchsorted(seen, geom, side="right") - 1, 0, seg.size - 1)
-        t = (geom - seen[i]) / seg[i]
-        x, z = self.x_m, self.z_m
-        return x[i] + (x[i + 1] - x[i]) * t, z[i] + (z[i + 1] - z[i]) * t
-
 
 _LANE_RE = r'<lane id="{lane}"[^>]*?length="([^"]+)"[^>]*?shape="([^"]+)"'
 
@@ -63,7 +49,10 @@ def read_lane_shape(net_path: str | Path, lane_id: str = "e0_0") -> LaneShape:
 def vehicle_slope_deg(shape: LaneShape, front_pos_m, length_m: float) -> np.ndarray:
     """SUMO's ``vehicle.getSlope`` [deg] for a vehicle of ``length_m`` with its front at lane
     positions ``front_pos_m`` [m] (the back must be on the lane: front >= length)."""
+    from ecosumo.sumo_models._hbefa_kernel import chord_slopes
+
     front = np.asarray(front_pos_m, dtype=float)
-    xf, zf = shape.point_at(front)
-    xb, zb = shape.point_at(front - length_m)
-    return np.arctan2(zf - zb, np.abs(xf - xb)) * 180.0 / np.pi
+    rows = np.ascontiguousarray(front.reshape(-1, front.shape[-1]) if front.ndim else
+                                front.reshape(1, 1))
+    return chord_slopes(shape.x_m, shape.z_m, shape.length_m, rows,
+                        float(length_m)).reshape(front.shape)

@@ -36,7 +36,16 @@ Floating-point operations are done in SUMO's order. ``std::pow(v, 3)`` and ``std
 the C library's ``pow``, which is not always correctly rounded and differs from NumPy's own
 (SIMD) ``power``: :func:`_libm_pow_int` reproduces the C library's result exactly (it is
 the same ``pow`` libsumo calls in this process). ``sin`` is NumPy's; it decides only the
-coasting comparison, where a last-bit difference could matter only at an exact tie.
+coasting comparison, where a last-bit difference could matter only at an exact tie (and on
+road slopes it gives the same bits as the C library's ``sin``, which SUMO calls).
+
+Two implementations, the same bits: :meth:`PHEMlight5Model.fuel_mg_s_reference` is the readable
+numpy one; :meth:`PHEMlight5Model.fuel_mg_s` and :meth:`PHEMlight5Model.trip_sum_mg_s` run the
+numba kernels of :mod:`ecosumo.sumo_models._phemlight5_kernel`, the same operations element by
+element, without temporaries, skipping what the reference computes and discards. On one core of
+the 2-core VM: 25-30 ns per element on IDM followers of the UDDS and the Bremen commute, 45 ns
+on uniformly random inputs (mispredicted branches), against about 330 ns for the reference. The
+tests compare the two bit for bit and the public one with libsumo.
 
 Not implemented (rejected by :meth:`PHEMlight5Model.load`): electric and hybrid classes
 (``CalcType`` BEV / HEV), vType energy parameters (mass, loading, frontal area, drag coefficient,
@@ -49,12 +58,13 @@ from __future__ import annotations
 import json
 import math
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 from ecosumo.errors import InputError
+from ecosumo.sumo_models import _phemlight5_kernel as kernel
 
 #: PHEMlight's gravity [m/s2] (not standard gravity).
 GRAVITY_M_S2 = 9.81
@@ -176,9 +186,11 @@ def _libm_pow_int(x, exponent: int) -> np.ndarray:
 class PHEMlight5Model:
     """One PHEMlight5 emission class, its parameters as SUMO reads them from the class files.
 
-    Build it with :meth:`load`; :meth:`fuel_mg_s` is SUMO's fuel rate. Units: masses [kg], speeds
-    [m/s], powers [kW], engine speeds [rpm]; ``*_norm`` tables are normalised by the rated power
-    (power and fuel) or the rated-minus-idle engine speed (``n_norm``).
+    Build it with :meth:`load`; :meth:`fuel_mg_s` is SUMO's fuel rate (:meth:`trip_sum_mg_s` its
+    sum over each driver's steps, :meth:`fuel_mg_s_reference` the numpy reference). Units:
+    masses [kg], speeds [m/s], powers [kW], engine speeds [rpm]; ``*_norm`` tables are
+    normalised by the rated power (power and fuel) or the rated-minus-idle engine speed
+    (``n_norm``).
     """
 
     name: str
@@ -209,6 +221,11 @@ class PHEMlight5Model:
     fc_idle_g_h_per_kw: float
     drive_train_efficiency: float
     source: str  # the directory the files came from
+    # the kernels' copy of the numbers, built once
+    kernel_params: tuple[kernel.Params, kernel.Tables] = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "kernel_params", _kernel_params(self))
 
     @classmethod
     def load(cls, name: str, data_dir: str | os.PathLike | None = None) -> PHEMlight5Model:
@@ -239,6 +256,8 @@ class PHEMlight5Model:
     def fuel_mg_s(self, speed_m_s, accel_m_s2, slope_deg) -> np.ndarray:
         """SUMO 1.28's PHEMlight5 fuel rate [mg/s] (``vehicle.getFuelConsumption``).
 
+        The numba kernel: the same bits as :meth:`fuel_mg_s_reference`, 10 times faster.
+
         Parameters
         ----------
         speed_m_s : array_like
@@ -253,6 +272,53 @@ class PHEMlight5Model:
         numpy.ndarray
             Fuel mass rate [mg/s], the broadcast shape of the (finite) inputs; 0 while coasting.
         """
+        arrays = [np.asarray(x, dtype=float) for x in (speed_m_s, accel_m_s2, slope_deg)]
+        shape = np.broadcast_shapes(*(x.shape for x in arrays))
+        flat = [np.ascontiguousarray(x).reshape(-1) if x.shape == shape
+                else np.broadcast_to(x, shape).reshape(-1) for x in arrays]  # (copies)
+        out = np.empty(shape)
+        n = out.size
+        kernel.sweep(*(x.reshape(1, n) for x in flat), np.array([n]), *self.kernel_params,
+                     out.reshape(1, n), np.empty(1))
+        return out
+
+    def trip_sum_mg_s(self, speed_m_s, accel_m_s2, slope_deg, n_steps) -> np.ndarray:
+        """Each driver's fuel rates [mg/s] summed over its first ``n_steps`` steps.
+
+        The rates are :meth:`fuel_mg_s`'s, added left to right from 0.0 as the SUMO replay adds
+        them (``np.cumsum(rates, axis=1)[i, n_steps[i] - 1]``, the same bits), without [N, K]
+        temporaries; multiply by the step [s] for mg.
+
+        Parameters
+        ----------
+        speed_m_s, accel_m_s2, slope_deg : numpy.ndarray
+            [N, K] speed [m/s], acceleration [m/s2] and slope [deg] of each driver's steps (C
+            order float64 is used in place, anything else is copied once).
+        n_steps : array_like of int
+            [N] steps of each driver to sum, 0 <= n_steps <= K.
+
+        Returns
+        -------
+        numpy.ndarray
+            [N] sums of fuel rates [mg/s] (0 where n_steps is 0).
+        """
+        arrays = [np.ascontiguousarray(x, dtype=float) for x in (speed_m_s, accel_m_s2, slope_deg)]
+        counts = np.ascontiguousarray(n_steps, dtype=np.int64)
+        shape = arrays[0].shape
+        if len(shape) != 2 or any(x.shape != shape for x in arrays):
+            raise InputError("PHEMlight5Model.trip_sum_mg_s", "speed, acceleration and slope must "
+                             f"be 2-D arrays of one shape, got {[x.shape for x in arrays]}")
+        if counts.shape != (shape[0],) or (counts.size and not (
+                0 <= counts.min() and counts.max() <= shape[1])):
+            raise InputError("PHEMlight5Model.trip_sum_mg_s", f"n_steps must be {shape[0]} "
+                             f"step counts between 0 and {shape[1]}")
+        out = np.empty(shape[0])
+        kernel.sweep(*arrays, counts, *self.kernel_params, np.empty((0, 0)), out)
+        return out
+
+    def fuel_mg_s_reference(self, speed_m_s, accel_m_s2, slope_deg) -> np.ndarray:
+        """The readable numpy reference of :meth:`fuel_mg_s`: same arguments, same result bit
+        for bit, 10 times slower (tests/test_phemlight5_native.py compares the two)."""
         v, a_in, slope = self._inputs(speed_m_s, accel_m_s2, slope_deg)
         state = self._state(v, slope)
         a = self._limited_accel(v, a_in, state)  # step 1
@@ -371,6 +437,55 @@ class PHEMlight5Model:
             table = _table(self.fc_power_norm * rated, fc, power_kw) * rated
         return np.where(np.abs(v) <= ZERO_SPEED_ACCURACY_M_S, self.fc_idle_g_h_per_kw * rated,
                         table)
+
+
+def _kernel_params(model: PHEMlight5Model) -> tuple[kernel.Params, kernel.Tables]:
+    """The class's numbers for the kernels, each scalar formed as the reference forms it."""
+    m = model
+
+    def padded(pattern, values):
+        return (np.append(pattern, pattern[-1] + 1.0), np.append(values, values[-1]))
+
+    gear_speed, gear_ratio = padded(m.gear_speed_m_s, m.gear_ratio)
+    _, rot_factor = padded(m.gear_speed_m_s, m.rotating_mass_factor)
+    drag_n, drag_p = padded(m.drag_n_norm, m.drag_power_norm)
+    fc_power, fc_values = padded(m.fc_power_norm * m.rated_power_kw, m.fc_g_h_per_kw)
+    cw = m.front_area_m2 * m.drag_coefficient
+    full = np.float64(COASTING_FULL_SPEED_M_S)
+    f0, f1, f2, f3, f4 = m.rolling_resistance
+    total_mass = m.mass_kg + m.loading_kg
+    tables = kernel.Tables(gear_speed, gear_ratio, rot_factor, drag_n, drag_p, fc_power,
+                           fc_values)
+    rot_full = float(_table(m.gear_speed_m_s, m.rotating_mass_factor, full))
+    params = kernel.Params(
+        mass_kg=m.mass_kg, loading_kg=m.loading_kg, rotating_mass_kg=m.rotating_mass_kg,
+        total_mass_kg=total_mass, gravity_m_s2=GRAVITY_M_S2,
+        weight_n=total_mass * GRAVITY_M_S2, f0=f0, f1=f1, f2=f2, f3=f3, f4=f4,
+        air_w_per_v3=cw * AIR_DENSITY_KG_M3 / 2, air_n_per_v2=cw * AIR_DENSITY_KG_M3 * 0.5,
+        rated_kw=m.rated_power_kw,
+        aux_kw=m.aux_power_norm * m.rated_power_kw * W_PER_KW / W_PER_KW,
+        efficiency=m.drive_train_efficiency,
+        full_load_v0=m.full_load_speeds_m_s[0], full_load_v1=m.full_load_speeds_m_s[1],
+        full_load_p0=m.full_load_power_norm[0], full_load_p1=m.full_load_power_norm[1],
+        power_lo_kw=float(m.fc_power_norm[0] * m.rated_power_kw),
+        power_hi_kw=float(m.fc_power_norm[-1] * m.rated_power_kw),
+        idle_mg_s=m.fc_idle_g_h_per_kw * m.rated_power_kw / S_PER_H * MG_PER_G,
+        single_fc=m.fc_g_h_per_kw.size == 1,
+        fc_single_g_h=float(m.fc_g_h_per_kw[0] * m.rated_power_kw),
+        axle_ratio=m.axle_ratio, wheel_radius_pi_m=(m.wheel_diameter_m / 2) * math.pi,
+        idling_rpm=m.idling_speed_rpm, rpm_range=m.rated_speed_rpm - m.idling_speed_rpm,
+        coasting_bounds_valid=bool(
+            np.all(m.drag_power_norm <= 0.0) and m.rated_power_kw >= 0.0
+            and m.drive_train_efficiency > 0.0 and total_mass > 0.0
+            and np.min(m.rotating_mass_factor) > 0.0),
+        # the interpolated drag stays within 1e-12 of the table's range
+        drag_norm_neg_max=float(np.max(-m.drag_power_norm)) * (1.0 + 1e-12),
+        coast_full_speed_m_s=COASTING_FULL_SPEED_M_S,
+        gear_ratio_at_full=float(_table(m.gear_speed_m_s, m.gear_ratio, full)),
+        rot_factor_at_full=rot_full, full_mass_kg=total_mass * rot_full, full_forces_n=0.0,
+        n_gear=np.uint64(m.gear_speed_m_s.size), n_drag=np.uint64(m.drag_n_norm.size),
+        n_fc=np.uint64(m.fc_power_norm.size))
+    return params._replace(full_forces_n=kernel.full_speed_forces_n(params, tables)), tables
 
 
 # --- reading the class files ---------------------------------------------------------------------
