@@ -1,16 +1,20 @@
 """Wall time of whole studies and peak memory of the 100k-driver streaming study.
 
 Run by hand (not in CI):  .venv/bin/python benchmarks/bench_study.py [--skip-sumo] [--skip-100k]
+    [--no-emissions-row]
 
-Each study runs as its own `ecosumo run` process (workers = 2, one per core); the table gives its
-wall time, the phases from its manifest, and the peak resident memory of the process tree
-(main process and workers together, sampled from /proc every 0.25 s).
+Each study runs as its own `ecosumo run` process (workers = 2, one per core), end to end: batches,
+statistics and the HTML report (the 100k study without a report). The table gives its wall time,
+the phases from its manifest, and the peak resident memory of the process tree (main process and
+workers together, sampled from /proc every 0.25 s). "cold numba cache" points NUMBA_CACHE_DIR at an
+empty directory, as on a fresh install: every kernel is compiled during that run.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import shutil
 import subprocess
 import sys
@@ -45,11 +49,11 @@ def _tree_rss_kb(root: int) -> int:
     return total
 
 
-def run(scenario: Path, out: Path, *extra: str) -> dict:
+def run(scenario: Path, out: Path, *extra: str, env: dict | None = None) -> dict:
     t0 = time.perf_counter()
     proc = subprocess.Popen(ECOSUMO + ["run", str(scenario), "--out", str(out), "--quiet",
-                                       "--no-report", "--workers", "2", *extra],
-                            stdout=subprocess.DEVNULL)
+                                       "--workers", "2", *extra],
+                            stdout=subprocess.DEVNULL, env=env)
     peak_kb = 0
     while proc.poll() is None:
         peak_kb = max(peak_kb, _tree_rss_kb(proc.pid))
@@ -65,7 +69,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--skip-sumo", action="store_true")
     parser.add_argument("--skip-100k", action="store_true")
-    parser.add_argument("--skip-emissions", action="store_true",
+    parser.add_argument("--no-emissions-row", action="store_true",
                         help="also time paper.toml without the SUMO emission comparison")
     args = parser.parse_args()
     rows = []
@@ -75,21 +79,29 @@ def main() -> None:
         if not args.skip_sumo:
             cases.append(("paper.toml, engine sumo", ROOT / "scenarios" / "paper.toml", ("--engine", "sumo")))
         cases.append(("paper.toml, engine fast", ROOT / "scenarios" / "paper.toml", ("--engine", "fast")))
-        cases.append(("paper.toml, engine fast, --no-emissions", ROOT / "scenarios" / "paper.toml",
-                      ("--engine", "fast", "--no-emissions")))
+        cases.append(("paper.toml, engine fast, cold numba cache", ROOT / "scenarios" / "paper.toml",
+                      ("--engine", "fast"), "cold"))
+        if args.no_emissions_row:
+            cases.append(("paper.toml, engine fast, --no-emissions",
+                          ROOT / "scenarios" / "paper.toml", ("--engine", "fast", "--no-emissions")))
         if not args.skip_100k:
             cases.append(("100,000 drivers streaming, engine fast",
-                          ROOT / "benchmarks" / "scenarios" / "stream100k.toml", ()))
-        for i, (label, scenario, extra) in enumerate(cases):
+                          ROOT / "benchmarks" / "scenarios" / "stream100k.toml", ("--no-report",)))
+        for i, (label, scenario, extra, *cold) in enumerate(cases):
             out = tmp / f"run{i}"
-            r = run(scenario, out, *extra)
+            env = None
+            if cold:
+                env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp / f"numba-cache{i}")}
+            r = run(scenario, out, *extra, env=env)
             rows.append((label, r))
             shutil.rmtree(out)
             print(f"done: {label}: {r['wall_s']:.1f} s", file=sys.stderr)
-    print(f"{'study':<44} {'wall s':>8} {'simulate s':>11} {'analyse s':>10} {'peak MB':>8}")
+    print(f"{'study':<44} {'wall s':>8} {'simulate s':>11} {'analyse s':>10} {'report s':>9} "
+          f"{'peak MB':>8}")
     for label, r in rows:
         print(f"{label:<44} {r['wall_s']:8.1f} {r.get('simulation', float('nan')):11.1f} "
-              f"{r.get('analysis', float('nan')):10.1f} {r['peak_mb']:8.0f}")
+              f"{r.get('analysis', float('nan')):10.1f} {r.get('report', float('nan')):9.1f} "
+              f"{r['peak_mb']:8.0f}")
     print("peak MB: resident memory of the whole process tree (main + workers), sampled every 0.25 s")
 
 
