@@ -275,6 +275,16 @@ def native_fuel_l(trajectories: Trajectories | tuple[np.ndarray, np.ndarray], tr
     v = np.ascontiguousarray(speed[:, 1:])
     accel = (speed[:, 1:] - speed[:, :-1]) / step  # SUMO: SPEED2ACCEL(v - oldV)
     slope = vehicle_slope_deg(shape, pos[:, 1:] + offset, REPLAY_LENGTH_M)
+    # as the replay checks SUMO's slope: the network must carry this trace's elevation
+    cols = np.arange(0, t - 1, CHECK_EVERY_STEPS)
+    bad = np.abs(slope[:, cols] - _expected_slope_deg(trace, pos[:, cols + 1]))
+    if bad.size and bad.max() > SLOPE_TOL_DEG:
+        i, k = np.unravel_index(int(bad.argmax()), bad.shape)
+        raise EcosumoError(
+            f"the corridor network's slope for driver {int(i)} at {pos[i, cols[k] + 1]:.1f} m is "
+            f"{slope[i, cols[k]]:.4f} deg, the trace's profile gives "
+            f"{_expected_slope_deg(trace, pos[i, cols[k] + 1]):.4f} deg: the corridor network "
+            f"does not carry the elevation of trace {trace.name!r}")
     out = {}
     for cls in classes:  # steps 1..until of each window, summed in time order like the replay
         total_mg_s = native_model(cls).trip_sum_mg_s(v, accel, slope, until)

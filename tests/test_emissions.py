@@ -240,8 +240,10 @@ def test_network_with_other_elevation_is_refused(net_dir, monkeypatch):
     # A stale or wrong network (here: one built for a steeper road) must not pass silently.
     monkeypatch.setattr(em, "build_corridor_network",
                         lambda _trace, n, **kw: real_build(steeper, n, **kw))
-    with pytest.raises(EcosumoError, match="does not carry the elevation"):
-        em.sumo_fuel_l((v, pos), trace, ["HBEFA3/PC_G_EU4"], step_s=DT, net_dir=net_dir)
+    for backend in ("sumo", "auto"):  # the replay and the native models both check
+        with pytest.raises(EcosumoError, match="does not carry the elevation"):
+            em.fuel_l((v, pos), trace, ["HBEFA3/PC_G_EU4"], step_s=DT, net_dir=net_dir,
+                      backend=backend)
 
 
 def test_switching_the_class_equals_a_replay_per_class_bit_for_bit():

@@ -82,6 +82,7 @@ def test_minimal_scenario_loads(tmp_path):
     ("\n[analysis]\ngpr_folds = 1\n", {}, "analysis.gpr_folds"),
     ("\n[analysis]\ngpr_kernel = \"nonsense\"\n", {}, "analysis.gpr_kernel"),
     ("\n[emissions]\nclasses.accord_table2 = \"HBEFA3/PC_G_EU4\"\n", {}, "must be a list"),
+    ("\n[emissions]\nbackend = \"native\"\n", {}, "emissions.backend"),
 ])
 def test_bad_scenarios_name_the_key(tmp_path, extra, subs, needle):
     path = _good(tmp_path, extra, **subs)

@@ -233,17 +233,22 @@ def test_out_that_is_a_file_is_refused(tmp_path):
 
 
 def test_gps_track_with_elevation_end_to_end(tmp_path):
-    """Bremen's GPX (GPS altitude 39-68 m): SUMO's slope follows the trace, fuel sees the grade."""
+    """Bremen's GPX (GPS altitude 39-68 m): SUMO's slope follows the trace, fuel sees the grade,
+    and the native emission models give the libsumo replay's drivers.parquet bit for bit."""
     text = SMALL.format(drivers=4, step=1.0, batch=4, engine="sumo", compare="true", test=0,
                         root=ROOT)
     text = text.replace('trace = "{root}/data/cycles/udds.csv"'.format(root=ROOT),
                         'trace = "{root}/data/gps/bremen_2020-03-25.gpx"'.format(root=ROOT))
     text = text[:text.index("[[traffic]]\nname = \"thu_pm\"")] + text[text.index("[emissions]"):]
-    path = tmp_path / "bremen.toml"
-    path.write_text(text)
-    out = run_study(load_scenario(path), tmp_path / "out", workers=1, progress=False,
-                    report=False)  # the emission replay checks SUMO's slope against the trace
-    df = pd.read_parquet(out / "drivers.parquet")
+    runs = {}
+    for backend in ("sumo", "auto"):
+        path = tmp_path / f"bremen_{backend}.toml"
+        path.write_text(text.replace("[emissions]\n", f'[emissions]\nbackend = "{backend}"\n'))
+        out = run_study(load_scenario(path), tmp_path / backend, workers=1, progress=False,
+                        report=False)  # both check the network's slope against the trace
+        runs[backend] = pd.read_parquet(out / "drivers.parquet")
+    pd.testing.assert_frame_equal(runs["sumo"], runs["auto"], check_exact=True)
+    df = runs["auto"]
     car = df[df["vehicle"] == "accord_table2"]
     assert len(car) == 4 and car["fuel_l_hbefa4_pc_petrol_euro_4"].notna().all()
     assert (car["distance_m"] > 42_000).all() and (df["collisions"] == 0).all()

@@ -118,3 +118,19 @@ def test_positions_that_do_not_follow_the_speeds_are_refused(tmp_path):
     x = np.array([[0.0, 10.0, 20.0, 31.0, 41.0]])  # a 1 m jump at row 3
     with pytest.raises(em.EcosumoError, match="row 3 does not follow"):
         em.native_fuel_l((v, x), trace, HBEFA[:1], step_s=1.0, net_dir=tmp_path)
+
+
+def test_native_equals_replay_on_a_synthetic_grade_starting_at_elevation_zero(tmp_path):
+    """netconvert writes 2-D points where z = 0: a 3 % climb from 0 m exercises that parse."""
+    from ecosumo.traces.trace import Trace
+
+    t = np.arange(300) * 0.1
+    v = np.clip(np.arange(300) * 0.1, 0.0, 15.0)  # 1 m/s2 from rest, then 15 m/s
+    trace = Trace("climb", t, v, profile_distance_m=np.array([0.0, 800.0]),
+                  profile_elevation_m=np.array([0.0, 24.0]))
+    pos = 10.0 + np.concatenate([[0.0], np.cumsum(v[1:] * 0.1)])  # SUMO's Euler update
+    classes = HBEFA + ("PHEMlight5/PC_EU4_G",)
+    native = em.fuel_l((v, pos), trace, classes, step_s=0.1, backend="auto", net_dir=tmp_path)
+    sumo = em.fuel_l((v, pos), trace, classes, step_s=0.1, backend="sumo", net_dir=tmp_path)
+    for cls in classes:
+        assert np.array_equal(native[cls], sumo[cls]), cls

@@ -41,9 +41,11 @@ def read_lane_shape(net_path: str | Path, lane_id: str = "e0_0") -> LaneShape:
     if m is None:
         raise InputError(str(path), f"no lane {lane_id!r} with a length and a shape",
                          "rebuild the corridor network (delete the file; it is a cache)")
-    points = np.array([[float(c) for c in p.split(",")] for p in m.group(2).split()])
-    z = points[:, 2].copy() if points.shape[1] == 3 else np.zeros(len(points))  # 2-D: flat
-    return LaneShape(points[:, 0].copy(), z, float(m.group(1)))
+    # netconvert writes "x,y" for a point at elevation 0 and "x,y,z" otherwise
+    points = [[float(c) for c in p.split(",")] for p in m.group(2).split()]
+    x = np.array([p[0] for p in points])
+    z = np.array([p[2] if len(p) > 2 else 0.0 for p in points])
+    return LaneShape(x, z, float(m.group(1)))
 
 
 def vehicle_slope_deg(shape: LaneShape, front_pos_m, length_m: float) -> np.ndarray:
