@@ -153,9 +153,18 @@ def required_networks(scenario: Scenario, tasks: list[BatchTask] | None = None) 
             need[(name, task.network_edges)] = task.traffic
         n_compared = int(emission_subset(task, np.arange(task.first_driver, task.first_driver
                                                          + task.n_drivers)).sum())
-        if n_compared:  # one replay vehicle per compared driver, all classes on it
-            need[(name, n_compared)] = task.traffic
+        if n_compared:  # the replay: one vehicle per compared driver, all classes on it
+            need[(name, n_compared if _needs_replay(task) else 1)] = task.traffic
     return [(traffic, edges) for (_, edges), traffic in need.items()]
+
+
+def _needs_replay(task: BatchTask) -> bool:
+    """Whether some emission class of the batch is replayed in SUMO (else the native models
+    read the lane shape of a one-edge network)."""
+    from ecosumo.sumo_models import native_classes
+
+    classes = {c for cs in task.emission_classes.values() for c in cs}
+    return task.emission_backend == "sumo" or not classes <= set(native_classes())
 
 
 def build_networks(scenario: Scenario, tasks: list[BatchTask] | None = None) -> list[Path]:
@@ -211,6 +220,12 @@ def run_study(scenario: Scenario, out_dir: str | os.PathLike, *, workers: int | 
         _write_json(out_dir / MANIFEST, manifest)
         raise EcosumoError(f"interrupted: {done} of {len(tasks)} batches are saved in {out_dir}; "
                            "continue with: ecosumo run SCENARIO --out DIR --resume") from None
+    except Exception as exc:  # the manifest must not claim a run is still going
+        bar.close()
+        manifest["status"] = "failed"
+        manifest["error"] = str(exc)
+        _write_json(out_dir / MANIFEST, manifest)
+        raise
     bar.close()
     t_sim = time.perf_counter() - t0
     collect(scenario, out_dir, tasks)
@@ -240,8 +255,9 @@ def _run_on_dask(address: str, tasks: list[BatchTask], bar) -> None:
         raise EcosumoError("--scheduler needs Dask: pip install 'ecosumo[dask]'") from None
     try:
         client = Client(address, timeout=30)
-    except OSError as exc:
-        raise EcosumoError(f"cannot reach the Dask scheduler at {address}: {exc}") from None
+    except (OSError, ValueError) as exc:  # unreachable, or not an address (unknown scheme)
+        raise EcosumoError(f"cannot reach the Dask scheduler at {address}: {exc}; give its "
+                           "address as tcp://host:8786") from None
     with client:
         threads = client.nthreads()
         if not threads:

@@ -222,6 +222,21 @@ def test_resume_redoes_a_batch_with_a_missing_companion_and_allows_new_statistic
     assert (dcor["num_resamples"] == 99).all()
 
 
+def test_failed_start_is_recorded_and_resume_continues(tmp_path):
+    """A scheduler address that is not one: a clear error, the manifest says failed (not
+    running), and --resume then runs the study."""
+    from ecosumo.errors import EcosumoError
+
+    scenario = load_scenario(small_scenario(tmp_path, drivers=4, engine="fast"))
+    out = tmp_path / "out"
+    with pytest.raises(EcosumoError, match="cannot reach the Dask scheduler at nope://x"):
+        run_study(scenario, out, progress=False, report=False, scheduler="nope://x")
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["status"] == "failed" and "nope" in manifest["error"]
+    run_study(scenario, out, resume=True, workers=1, progress=False, report=False)
+    assert json.loads((out / "manifest.json").read_text())["status"] == "complete"
+
+
 def test_out_that_is_a_file_is_refused(tmp_path):
     from ecosumo.errors import EcosumoError
 
