@@ -122,6 +122,7 @@ def _prepare(scenario: Scenario, out_dir: Path, resume: bool, save_trajectories:
                                f"{', '.join(changed)}): --resume needs the same scenario, seed, "
                                "engine and driver count")
         manifest = old
+        manifest.pop("error", None)  # of an earlier failed attempt
         manifest["scenario"] = scenario.to_dict()
         manifest.setdefault("resumed_at", []).append(time.strftime("%Y-%m-%dT%H:%M:%S"))
     else:

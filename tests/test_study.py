@@ -234,7 +234,8 @@ def test_failed_start_is_recorded_and_resume_continues(tmp_path):
     manifest = json.loads((out / "manifest.json").read_text())
     assert manifest["status"] == "failed" and "nope" in manifest["error"]
     run_study(scenario, out, resume=True, workers=1, progress=False, report=False)
-    assert json.loads((out / "manifest.json").read_text())["status"] == "complete"
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["status"] == "complete" and "error" not in manifest
 
 
 def test_out_that_is_a_file_is_refused(tmp_path):
