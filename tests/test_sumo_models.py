@@ -81,10 +81,12 @@ def test_native_inputs_equal_what_sumo_used(replay):
 
 
 def test_native_trip_fuel_equals_the_replay_bit_for_bit(replay):
-    """Trip litres of every class the shipped vehicles compare (PHEMlight5 included)."""
+    """Trip litres of every class the shipped vehicles compare (PHEMlight5 included), plus one
+    class without a native model (PHEMlight v4), which "auto" replays in SUMO."""
     trace, traj, step_s, net_dir, _rates = replay
-    classes = HBEFA + ("PHEMlight5/PC_EU4_G",)
-    assert set(classes) <= set(sumo_models.native_classes())
+    classes = HBEFA + ("PHEMlight5/PC_EU4_G", "PHEMlight/PC_G_EU4")
+    assert set(classes[:-1]) <= set(sumo_models.native_classes())
+    assert classes[-1] not in sumo_models.native_classes()
     until = np.linspace(0, traj.speed_m_s.shape[1] - 1, traj.speed_m_s.shape[0]).astype(np.int64)
     native = em.fuel_l(traj, trace, classes, step_s=step_s, backend="auto", net_dir=net_dir,
                        until_step=until)
