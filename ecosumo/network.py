@@ -31,12 +31,21 @@ EDGE_MARGIN_M = 1000.0
 #: Bump this when the network layout changes, so cached files from older layouts are not reused.
 LAYOUT_VERSION = 2
 
-#: The repository's network cache; ECOSUMO_NET_DIR moves it (the tests use a temporary one).
+#: The repository's network cache, where the shipped scenarios' networks are committed.
 DEFAULT_NET_DIR = Path(__file__).resolve().parent.parent / "sumo_nets"
 
 
 def default_net_dir() -> Path:
-    return Path(os.environ.get("ECOSUMO_NET_DIR") or DEFAULT_NET_DIR)
+    """Where networks are built: ECOSUMO_NET_DIR if set (the tests use a temporary one); else
+    the repository's ``sumo_nets/`` in a writable source checkout; else (an installed package)
+    the user cache, ``$XDG_CACHE_HOME/ecosumo/sumo_nets`` or ``~/.cache/ecosumo/sumo_nets``."""
+    env = os.environ.get("ECOSUMO_NET_DIR")
+    if env:
+        return Path(env)
+    if DEFAULT_NET_DIR.is_dir() and os.access(DEFAULT_NET_DIR, os.W_OK):
+        return DEFAULT_NET_DIR
+    cache = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
+    return Path(cache) / "ecosumo" / "sumo_nets"
 
 
 @dataclass(frozen=True)
@@ -106,15 +115,21 @@ def build_corridor_network(trace: Trace, n_edges: int, *, start_offset_m: float 
         Where on the edge the trace's distance 0 lies [m] (the leader's depart position). The
         elevation profile is shifted by it, so profile distance d is at lane position d + offset.
     net_dir : path, optional
-        Cache directory (default: the repository's ``sumo_nets/``).
+        Cache directory (default: :func:`default_net_dir`; a network committed in the
+        repository's ``sumo_nets/`` is used from there).
     """
     if n_edges < 1:
         raise EcosumoError(f"a corridor network needs at least one edge, got n_edges={n_edges}")
+    net_dir_arg = net_dir
     net_dir = Path(net_dir) if net_dir is not None else default_net_dir()
     length_m = edge_length_for(trace, start_offset_m)
     shifted = _shift_profile(trace, start_offset_m)
     key = _layout_key(shifted, n_edges, length_m)
     path = net_dir / f"corridor_{n_edges}x{int(length_m)}m_{key}.net.xml.gz"
+    shipped = DEFAULT_NET_DIR / path.name  # committed with the repository (read-only is fine)
+    if not path.exists() and net_dir_arg is None and not os.environ.get("ECOSUMO_NET_DIR") \
+            and shipped.exists():
+        return CorridorNetwork(shipped, n_edges, length_m)
     if path.exists():
         return CorridorNetwork(path, n_edges, length_m)
     net_dir.mkdir(parents=True, exist_ok=True)

@@ -56,3 +56,30 @@ def test_network_carries_the_trace_elevation(tmp_path):
         z_expected = trace.elevation_at(d[inside] - LEADER_DEPART_POS_M)
         assert np.abs(pts[inside, 2] - z_expected).max() < 0.01  # 3 decimals in the shape
         assert pts[:, 2].max() - pts[:, 2].min() > 5  # Bremen: 39-68 m of GPS altitude
+
+
+def test_installed_package_builds_networks_in_the_user_cache(tmp_path, monkeypatch):
+    """Without a source checkout's sumo_nets/ (a wheel install), networks go to the user cache."""
+    import ecosumo.network as network
+
+    monkeypatch.delenv("ECOSUMO_NET_DIR", raising=False)
+    monkeypatch.setattr(network, "DEFAULT_NET_DIR", tmp_path / "site-packages" / "sumo_nets")
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    assert network.default_net_dir() == tmp_path / "cache" / "ecosumo" / "sumo_nets"
+    trace = leader_trace({"name": "udds", "trace": str(ROOT / "data" / "cycles" / "udds.csv")}, 1.0)
+    net = network.build_corridor_network(trace, 1, start_offset_m=LEADER_DEPART_POS_M)
+    assert net.path.parent == tmp_path / "cache" / "ecosumo" / "sumo_nets" and net.path.exists()
+
+
+def test_a_committed_network_is_used_from_the_repository(tmp_path, monkeypatch):
+    import ecosumo.network as network
+
+    monkeypatch.delenv("ECOSUMO_NET_DIR", raising=False)
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    monkeypatch.setattr(network.os, "access", lambda *_a: False)  # as if sumo_nets/ were read-only
+    scenario = load_scenario(ROOT / "scenarios" / "quick.toml")
+    traffic, edges = required_networks(scenario)[0]
+    trace = leader_trace(traffic, scenario.step_s)
+    net = network.build_corridor_network(trace, edges, start_offset_m=LEADER_DEPART_POS_M)
+    assert net.path.parent == DEFAULT_NET_DIR  # found there, nothing built in the cache
+    assert not (tmp_path / "cache").exists()
