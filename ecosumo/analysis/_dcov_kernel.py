@@ -106,51 +106,46 @@ def u_dcov_from_terms(s1, s2, s3, n):
             + s3 / (nf * (nf - 1.0) * (nf - 2.0) * (nf - 3.0)))
 
 
-@njit(cache=True, nogil=True)
 def u_dcov(x, y):
     """Bias-corrected squared distance covariance of 1-D x and y (centred internally)."""
     identity = np.arange(x.size).reshape(1, x.size)
     return u_dcov_permuted(x, y, identity)[0]
 
 
-@njit(cache=True, nogil=True)
-def _dense_ranks(values, order):
-    ranks = np.empty(values.size, dtype=np.int64)
-    r = -1
-    prev = np.nan
-    for k in range(values.size):
-        v = values[order[k]]
-        if k == 0 or v != prev:
-            r += 1
-            prev = v
-        ranks[order[k]] = r
-    return ranks
-
-
-@njit(cache=True, nogil=True)
 def u_dcov_permuted(x, y, perms):
-    """u_dcov(x, y[p]) for each row p of ``perms`` [R, n]: x is sorted once, y ranked once."""
+    """u_dcov(x, y[p]) for each row p of ``perms`` [R, n]: x is sorted once, y ranked once.
+
+    The sorts and ranks are numpy's (stable); the loops are compiled. (Sorting inside numba cost
+    ~3 s of compilation per fresh install for nothing.)"""
+    x = np.ascontiguousarray(x, dtype=float)
+    y = np.ascontiguousarray(y, dtype=float)
     xc = x - x.mean()
     yc = y - y.mean()
-    ox = np.argsort(xc, kind="mergesort")
-    oy = np.argsort(yc, kind="mergesort")
+    ox = np.argsort(xc, kind="stable")
+    oy = np.argsort(yc, kind="stable")
+    _, ranks_of = np.unique(yc, return_inverse=True)  # dense ranks of y, 0..n_ranks-1
+    ranks_of = ranks_of.astype(np.int64).ravel()
+    return _permuted(xc, yc, ox, oy, ranks_of, int(ranks_of.max()) + 1,
+                     np.ascontiguousarray(perms, dtype=np.int64))
+
+
+@njit(cache=True, nogil=True)
+def _permuted(xc, yc, ox, oy, ranks_of, n_ranks, perms):
     ax = row_sums(xc, ox)
     by = row_sums(yc, oy)
-    ranks_of = _dense_ranks(yc, oy)
-    n_ranks = ranks_of.max() + 1
     xs = xc[ox]
     s3 = ax.sum() * by.sum()
     out = np.empty(perms.shape[0])
-    ys = np.empty(x.size)
-    rs = np.empty(x.size, dtype=np.int64)
+    ys = np.empty(xc.size)
+    rs = np.empty(xc.size, dtype=np.int64)
     for r in range(perms.shape[0]):
         p = perms[r]
         s2 = 0.0
-        for i in range(x.size):
+        for i in range(xc.size):
             s2 += ax[i] * by[p[i]]
-        for k in range(x.size):
+        for k in range(xc.size):
             src = p[ox[k]]
             ys[k] = yc[src]
             rs[k] = ranks_of[src]
-        out[r] = u_dcov_from_terms(2.0 * cross_sum(xs, ys, rs, n_ranks), s2, s3, x.size)
+        out[r] = u_dcov_from_terms(2.0 * cross_sum(xs, ys, rs, n_ranks), s2, s3, xc.size)
     return out
