@@ -1,14 +1,18 @@
-"""SUMO 1.28's emission models re-implemented in numpy (fuel only), equal to SUMO bit for bit.
+"""SUMO 1.28's emission models re-implemented (fuel only), equal to SUMO bit for bit.
 
 The study compares the paper's fuel model with SUMO's on every simulated driver. Replaying each
-trajectory in libsumo costs ~1-2 us per driver-step; these vectorised re-implementations cost
-nanoseconds, and tests/test_sumo_models.py (and tests/test_phemlight5_native.py) check them
-against libsumo's ``vehicle.getFuelConsumption`` on real traces, step for step.
+trajectory in libsumo costs 2-34 us per driver-step (more on GPS traces with many shape points);
+these numba kernels cost ~110 ns per driver-step for the five classes of the shipped vehicles
+together (``benchmarks/bench_emissions.py``), and tests/test_sumo_models.py and
+tests/test_phemlight5_native.py check them against libsumo's ``vehicle.getFuelConsumption`` on
+real traces, step for step and trip total for trip total.
 
-``fuel_rate_model(cls)`` returns ``rate(speed_m_s, accel_m_s2, slope_deg) -> mg/s`` for a class
-listed by :func:`native_classes`; the speed, acceleration and slope are those SUMO itself would
-use on the replay (:func:`ecosumo.emissions.fuel_l` computes them). Pure numpy; the coefficients
-are data (``data/sumo_emission_models.toml``, PHEMlight5: SUMO's files in the eclipse-sumo wheel).
+``native_model(cls)`` returns the model of a class listed by :func:`native_classes`:
+``fuel_mg_s(speed_m_s, accel_m_s2, slope_deg)`` element-wise and ``trip_sum_mg_s(...,
+n_steps)`` (each row's rates summed in time order, as the replay sums them); the speed,
+acceleration and slope are those SUMO itself would use on the replay
+(:func:`ecosumo.emissions.native_fuel_l` rebuilds them). The coefficients are data
+(``data/sumo_emission_models.toml``; PHEMlight5: SUMO's files in the eclipse-sumo wheel).
 """
 
 from __future__ import annotations
