@@ -95,7 +95,7 @@ def _fmt(value) -> str:
 
 
 def _cmd_vehicle_calibrate(args: argparse.Namespace) -> int:
-    from ecosumo.physics.calibration import calibrate, calibration_to_dict
+    from ecosumo.calibration import calibrate, calibration_to_dict
 
     cal = calibrate(mass_kg=args.mass_kg, drag_coefficient=args.drag_coefficient,
                     frontal_area_m2=args.frontal_area_m2, cylinders=args.cylinders,
@@ -127,7 +127,7 @@ def _cmd_vehicle_list(args: argparse.Namespace) -> int:
 
 
 def _cmd_vehicle_mpg(args: argparse.Namespace) -> int:
-    from ecosumo.physics.calibration import mpg_table
+    from ecosumo.calibration import mpg_table
     from ecosumo.vehicles import load_vehicles
 
     rows = mpg_table(load_vehicles(args.file))

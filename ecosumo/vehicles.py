@@ -2,7 +2,7 @@
 
 A vehicle either carries its VT-CPFM-1 coefficients verbatim (e.g. the paper's Table 2) or is
 calibrated at load time from its physical data and EPA label mpg
-(:func:`ecosumo.physics.calibration.calibrate`). Any problem in the file raises one
+(:func:`ecosumo.calibration.calibrate`). Any problem in the file raises one
 :class:`~ecosumo.errors.InputError` naming the file and the key.
 """
 
@@ -16,8 +16,9 @@ from pathlib import Path
 
 from .errors import InputError
 from .physics import power as _power
-from .physics.calibration import MPG_TABLE_CYCLES, Calibration, calibrate, cycle_path
-from .physics.calibration import mpg_table as _mpg_table
+from .calibration import MPG_TABLE_CYCLES, calibrate, cycle_path
+from .calibration import mpg_table as _mpg_table
+from .physics.calibration import Calibration
 from .physics.calibration import schedule_fuel_l  # noqa: F401  (re-exported)
 
 #: The shipped catalogue.
@@ -318,5 +319,5 @@ def mpg_table(
     cycles: Iterable[str] = MPG_TABLE_CYCLES,
     cycles_dir: str | Path | None = None,
 ) -> list[dict]:
-    """:func:`ecosumo.physics.calibration.mpg_table`, by default of the shipped catalogue."""
+    """:func:`ecosumo.calibration.mpg_table`, by default of the shipped catalogue."""
     return _mpg_table(load_vehicles() if vehicles is None else vehicles, cycles, cycles_dir)

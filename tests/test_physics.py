@@ -14,14 +14,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from ecosumo.calibration import calibrate, calibration_to_dict, cycle_path, read_cycle_csv
 from ecosumo.errors import InputError
 from ecosumo.physics.calibration import (
-    calibrate,
-    calibration_to_dict,
-    cycle_path,
+    calibrate_schedules,
     cycle_power_sums,
     idle_fuel_rate_eq6_l_s,
-    read_cycle_csv,
     unadjusted_city_mpg,
     unadjusted_highway_mpg,
 )
@@ -39,7 +37,7 @@ from ecosumo.physics.power import (
     altitude_correction,
     tractive_power_kw,
 )
-from ecosumo.physics.calibration import mpg_table as physics_mpg_table
+from ecosumo.calibration import mpg_table as calibration_mpg_table
 from ecosumo.physics.calibration import schedule_fuel_l
 from ecosumo.vehicles import DEFAULT_VEHICLES_PATH, get_vehicle, load_vehicles, mpg_table
 
@@ -230,6 +228,17 @@ def test_calibrated_accord_matches_kamalanathsharma():
     assert cal.alpha0 > cal.alpha0_eq6  # the convex bound lies above eq. (6)
 
 
+def test_calibration_on_arrays_equals_calibration_on_the_shipped_files():
+    """The numerics take speed arrays (no I/O in physics); the file wrapper only reads them."""
+    udds, step_u = read_cycle_csv(cycle_path("udds"))
+    hwfet, step_h = read_cycle_csv(cycle_path("hwfet"))
+    pure = calibrate_schedules(city_speed_m_s=udds, city_step_s=step_u, highway_speed_m_s=hwfet,
+                               highway_step_s=step_h, **_accord_kwargs())
+    files = calibrate(**_accord_kwargs())
+    assert (pure.alpha0, pure.alpha1, pure.alpha2) == (files.alpha0, files.alpha1, files.alpha2)
+    assert files.city_cycle.endswith("udds.csv") and pure.city_cycle == ""
+
+
 def test_forward_difference_reproduces_notes_and_others_do_not():
     fwd = calibrate(**_accord_kwargs())
     # The notes give 5 significant figures from their own script; ours agree to 3e-5 relative,
@@ -334,7 +343,7 @@ def test_table2_alpha1_follows_from_highway_equation_only(vehicles):
 def test_mpg_table(vehicles):
     rows = mpg_table(vehicles)
     assert [r["vehicle"] for r in rows] == list(vehicles)
-    assert rows == physics_mpg_table(vehicles) == mpg_table()  # same function, shipped default
+    assert rows == calibration_mpg_table(vehicles) == mpg_table()  # same function, shipped default
     for r in rows:
         for c in ("udds", "hwfet", "us06", "nycc"):
             assert 3 < r[f"{c}_mpg"] < 60  # plausible for a petrol car / pickup

@@ -14,19 +14,16 @@ Steps (Rakha et al. 2011, as documented in docs/fuel-model.md):
    equations: alpha0 becomes the convex bound (for these schedules above eq. (6), i.e.
    ``alpha0 = max(eq. 6, bound)``), and both schedules are still met exactly.
 
-The numerical core (:func:`idle_fuel_rate_eq6_l_s`, :func:`cycle_power_sums`,
-:func:`solve_coefficients`) is pure; :func:`read_cycle_csv` is the one small reader, for the
-shipped EPA schedules in ``data/cycles`` (columns ``time_s,speed_mps``).
+Everything here is pure: schedules come in as speed arrays. Reading the shipped EPA schedules
+(``data/cycles``) and calibrating from file paths is :mod:`ecosumo.calibration`.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import functools
 import math
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
@@ -60,10 +57,6 @@ EPA_CITY_SLOPE = 1.1805
 EPA_HIGHWAY_INTERCEPT = 0.001376
 EPA_HIGHWAY_SLOPE = 1.3466
 
-#: Schedules of :func:`mpg_table`.
-MPG_TABLE_CYCLES = ("udds", "hwfet", "us06", "nycc")
-#: The shipped EPA schedules (repository ``data/cycles``).
-DEFAULT_CYCLES_DIR = Path(__file__).resolve().parents[2] / "data" / "cycles"
 
 
 # --- EPA label conversion and eq. (6) ---------------------------------------------------------
@@ -188,39 +181,6 @@ def solve_coefficients(
     return float(a0), float(a1_floored), float(alpha2_floor), float(a2), True
 
 
-# --- reader for the shipped schedules ---------------------------------------------------------
-
-
-@functools.lru_cache(maxsize=16)
-def _read_cycle_cached(path: str) -> tuple[np.ndarray, float]:
-    from ecosumo.traces.csv import read_cycle_csv as read_trace  # the one CSV reader
-
-    trace = read_trace(path)
-    if not trace.is_uniform:
-        raise InputError(path, "time_s is not a uniform grid", "resample the schedule first")
-    speed = np.ascontiguousarray(trace.speed_m_s)
-    speed.setflags(write=False)
-    return speed, trace.step_s
-
-
-def read_cycle_csv(path: str | Path) -> tuple[np.ndarray, float]:
-    """Read a drive schedule CSV (``time_s,speed_mps``, uniform grid).
-
-    Returns
-    -------
-    speed_m_s : ndarray [m/s]
-        Read-only speed array.
-    step_s : float [s]
-        Grid step.
-    """
-    return _read_cycle_cached(str(Path(path).resolve()))
-
-
-def cycle_path(name: str, cycles_dir: str | Path | None = None) -> Path:
-    """Path of a shipped schedule by name (``udds``, ``hwfet``, ``us06``, ``nycc``, ``ftp75``)."""
-    return Path(cycles_dir or DEFAULT_CYCLES_DIR) / f"{name}.csv"
-
-
 # --- the public calibration -------------------------------------------------------------------
 
 
@@ -287,8 +247,12 @@ def _check_positive(name: str, value: float) -> float:
     return x
 
 
-def calibrate(
+def calibrate_schedules(
     *,
+    city_speed_m_s: np.ndarray,
+    city_step_s: float,
+    highway_speed_m_s: np.ndarray,
+    highway_step_s: float,
     mass_kg: float,
     drag_coefficient: float,
     frontal_area_m2: float,
@@ -301,14 +265,17 @@ def calibrate(
     rolling_c2: float = ROLLING_C2,
     driveline_efficiency: float = DRIVELINE_EFFICIENCY,
     alpha2_floor: float = ALPHA2_FLOOR,
-    city_cycle: str | Path | None = None,
-    highway_cycle: str | Path | None = None,
+    city_cycle: str = "",
+    highway_cycle: str = "",
     accel_difference: str = "forward",
 ) -> Calibration:
     """Calibrate VT-CPFM-1 from physical data and EPA label mpg (eqs. 6-7, Rakha's procedure).
 
     Parameters
     ----------
+    city_speed_m_s, highway_speed_m_s : ndarray [m/s]
+        The city (UDDS) and highway (HWFET) schedules on uniform grids of
+        ``city_step_s`` / ``highway_step_s`` [s].
     mass_kg, drag_coefficient, frontal_area_m2 : float
         Vehicle mass [kg], C_D [-], A_f [m^2].
     cylinders : int
@@ -321,8 +288,8 @@ def calibrate(
         Power-model constants (defaults as in :mod:`ecosumo.physics.power`).
     alpha2_floor : float [L/(s kW^2)]
         Convexity floor on alpha2.
-    city_cycle, highway_cycle : path, optional
-        Schedule CSVs; default the shipped ``data/cycles/udds.csv`` and ``hwfet.csv``.
+    city_cycle, highway_cycle : str
+        Names of the schedules, kept on the result (e.g. their files).
     accel_difference : {"forward", "central", "backward"}
         Finite difference for the schedules' acceleration. Forward (the default) reproduces the
         published Accord calibration; central and backward are there to show that they do not.
@@ -334,8 +301,8 @@ def calibrate(
     Raises
     ------
     InputError
-        Non-positive inputs, label mpg beyond the EPA formula's range, an unreadable schedule,
-        or data that give non-physical coefficients (alpha0 or alpha1 <= 0).
+        Non-positive inputs, label mpg beyond the EPA formula's range, or data that give
+        non-physical coefficients (alpha0 or alpha1 <= 0).
     """
     mass_kg = _check_positive("mass_kg", mass_kg)
     drag_coefficient = _check_positive("drag_coefficient", drag_coefficient)
@@ -367,14 +334,10 @@ def calibrate(
         rolling_c2=rolling_c2,
         driveline_efficiency=eff,
     )
-    city_path = Path(city_cycle) if city_cycle is not None else cycle_path("udds")
-    highway_path = Path(highway_cycle) if highway_cycle is not None else cycle_path("hwfet")
-    city_speed, city_step = read_cycle_csv(city_path)
-    highway_speed, highway_step = read_cycle_csv(highway_path)
-    city = cycle_power_sums(city_speed, city_step, accel_difference=accel_difference,
-                            **power_kwargs)
-    highway = cycle_power_sums(highway_speed, highway_step, accel_difference=accel_difference,
-                               **power_kwargs)
+    city = cycle_power_sums(np.asarray(city_speed_m_s, float), float(city_step_s),
+                            accel_difference=accel_difference, **power_kwargs)
+    highway = cycle_power_sums(np.asarray(highway_speed_m_s, float), float(highway_step_s),
+                               accel_difference=accel_difference, **power_kwargs)
 
     city_unadj = unadjusted_city_mpg(city_mpg)
     highway_unadj = unadjusted_highway_mpg(highway_mpg)
@@ -403,7 +366,7 @@ def calibrate(
         city_unadjusted_mpg=city_unadj, highway_unadjusted_mpg=highway_unadj,
         city_target_l=city_target, highway_target_l=highway_target,
         city_predicted_l=predicted(city), highway_predicted_l=predicted(highway),
-        city_cycle=str(city_path), highway_cycle=str(highway_path),
+        city_cycle=str(city_cycle), highway_cycle=str(highway_cycle),
         accel_difference=accel_difference,
         inputs=dict(power_kwargs, cylinders=int(cylinders), displacement_l=displacement_l,
                     alpha2_floor=alpha2_floor),
@@ -428,19 +391,17 @@ def schedule_fuel_l(vehicle: VehicleParameters, speed_m_s: np.ndarray, step_s: f
 
 def mpg_table(
     vehicles: Mapping[str, VehicleParameters] | Iterable[VehicleParameters],
-    cycles: Iterable[str] = MPG_TABLE_CYCLES,
-    cycles_dir: str | Path | None = None,
+    schedules: Mapping[str, tuple[np.ndarray, float]],
 ) -> list[dict]:
-    """Each vehicle's fuel economy under the model on the shipped EPA schedules.
+    """Each vehicle's fuel economy under the model on drive schedules.
 
     Parameters
     ----------
     vehicles : mapping name -> vehicle, or iterable of vehicles
         E.g. ``ecosumo.vehicles.load_vehicles()``.
-    cycles : iterable of str
-        Schedule names in ``data/cycles`` (default UDDS, HWFET, US06, NYCC).
-    cycles_dir : path, optional
-        Directory of the schedule CSVs.
+    schedules : mapping name -> (speed_m_s, step_s)
+        Flat, sea-level schedules on uniform grids (``ecosumo.calibration.mpg_table`` reads the
+        shipped EPA ones).
 
     Returns
     -------
@@ -454,7 +415,6 @@ def mpg_table(
         items = [(name, v) for name, v in vehicles.items()]
     else:
         items = [(getattr(v, "name", str(i)), v) for i, v in enumerate(vehicles)]
-    schedules = {c: read_cycle_csv(cycle_path(c, cycles_dir)) for c in cycles}
     rows = []
     for name, v in items:
         row: dict = {"vehicle": name, "coefficients_from": getattr(v, "coefficients_from", "")}

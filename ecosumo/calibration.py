@@ -1,0 +1,82 @@
+"""VT-CPFM-1 calibration and fuel-economy tables on the shipped EPA schedules (files in, numbers out).
+
+The numerics are pure and live in :mod:`ecosumo.physics.calibration` (eqs. 6-7, Rakha's
+procedure, on speed arrays); this module reads the schedules (``data/cycles/*.csv``, columns
+``time_s,speed_mps``, with the package's one CSV reader) and hands them over. The CLI's
+``ecosumo vehicle calibrate`` / ``vehicle mpg`` and the vehicle catalogue call these.
+"""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Iterable, Mapping
+from pathlib import Path
+
+import numpy as np
+
+from ecosumo.errors import InputError
+from ecosumo.physics.calibration import Calibration, calibrate_schedules
+from ecosumo.physics.calibration import calibration_to_dict  # noqa: F401  (re-exported)
+from ecosumo.physics.calibration import mpg_table as _mpg_table_on
+from ecosumo.physics.fuel import VehicleParameters
+
+#: Schedules of :func:`mpg_table`.
+MPG_TABLE_CYCLES = ("udds", "hwfet", "us06", "nycc")
+#: The shipped EPA schedules (repository ``data/cycles``).
+DEFAULT_CYCLES_DIR = Path(__file__).resolve().parent.parent / "data" / "cycles"
+
+
+@functools.lru_cache(maxsize=16)
+def _read_cycle_cached(path: str) -> tuple[np.ndarray, float]:
+    from ecosumo.traces.csv import read_cycle_csv as read_trace  # the one CSV reader
+
+    trace = read_trace(path)
+    if not trace.is_uniform:
+        raise InputError(path, "time_s is not a uniform grid", "resample the schedule first")
+    speed = np.ascontiguousarray(trace.speed_m_s)
+    speed.setflags(write=False)
+    return speed, trace.step_s
+
+
+def read_cycle_csv(path: str | Path) -> tuple[np.ndarray, float]:
+    """Read a drive schedule CSV (``time_s,speed_mps``, uniform grid).
+
+    Returns
+    -------
+    speed_m_s : ndarray [m/s]
+        Read-only speed array.
+    step_s : float [s]
+        Grid step.
+    """
+    return _read_cycle_cached(str(Path(path).resolve()))
+
+
+def cycle_path(name: str, cycles_dir: str | Path | None = None) -> Path:
+    """Path of a shipped schedule by name (``udds``, ``hwfet``, ``us06``, ``nycc``, ``ftp75``)."""
+    return Path(cycles_dir or DEFAULT_CYCLES_DIR) / f"{name}.csv"
+
+
+def calibrate(*, city_cycle: str | Path | None = None, highway_cycle: str | Path | None = None,
+              **kwargs) -> Calibration:
+    """Calibrate VT-CPFM-1 on schedule files (default the shipped UDDS and HWFET).
+
+    ``kwargs`` are those of :func:`ecosumo.physics.calibration.calibrate_schedules` (mass_kg,
+    drag_coefficient, frontal_area_m2, cylinders, displacement_l, city_mpg, highway_mpg, ...).
+    An unreadable schedule raises :class:`~ecosumo.errors.InputError` naming the file.
+    """
+    city_path = Path(city_cycle) if city_cycle is not None else cycle_path("udds")
+    highway_path = Path(highway_cycle) if highway_cycle is not None else cycle_path("hwfet")
+    city_speed, city_step = read_cycle_csv(city_path)
+    highway_speed, highway_step = read_cycle_csv(highway_path)
+    return calibrate_schedules(city_speed_m_s=city_speed, city_step_s=city_step,
+                               highway_speed_m_s=highway_speed, highway_step_s=highway_step,
+                               city_cycle=str(city_path), highway_cycle=str(highway_path),
+                               **kwargs)
+
+
+def mpg_table(vehicles: Mapping[str, VehicleParameters] | Iterable[VehicleParameters],
+              cycles: Iterable[str] = MPG_TABLE_CYCLES,
+              cycles_dir: str | Path | None = None) -> list[dict]:
+    """:func:`ecosumo.physics.calibration.mpg_table` on the named shipped schedules."""
+    schedules = {c: read_cycle_csv(cycle_path(c, cycles_dir)) for c in cycles}
+    return _mpg_table_on(vehicles, schedules)
