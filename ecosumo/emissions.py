@@ -208,7 +208,8 @@ def sumo_fuel_rates(trajectories: Trajectories | tuple[np.ndarray, np.ndarray], 
 
 #: How SUMO's emission models are evaluated: "auto" computes the classes ecosumo re-implements
 #: natively (bit-identical to SUMO, see ecosumo.sumo_models) and replays the rest in SUMO;
-#: "sumo" replays every class in libsumo (the reference, ~100x slower).
+#: "sumo" replays every class in libsumo (the reference; 160-304x slower in two runs of
+#: benchmarks/bench_emissions.py).
 BACKENDS: tuple[str, ...] = ("auto", "sumo")
 
 
@@ -228,7 +229,8 @@ def fuel_l(trajectories: Trajectories | tuple[np.ndarray, np.ndarray], trace: Tr
     classes = validate_classes(classes, "fuel_l classes")
     from ecosumo.sumo_models import native_classes
 
-    native = [c for c in classes if backend == "auto" and c in native_classes()]
+    implemented = set(native_classes()) if backend == "auto" else set()
+    native = [c for c in classes if c in implemented]
     replay = [c for c in classes if c not in native]
     out: dict[str, np.ndarray] = {}
     if native:
@@ -265,26 +267,15 @@ def native_fuel_l(trajectories: Trajectories | tuple[np.ndarray, np.ndarray], tr
         raise EcosumoError(
             f"driver {int(i)}'s position at row {int(k) + 1} does not follow from the speeds by "
             "SUMO's update x[k] = x[k-1] + v[k]*dt (semi-implicit Euler)")
-    offset = _start_offset(pos[:, 0])
-    network = build_corridor_network(trace, 1, start_offset_m=offset, net_dir=net_dir)
-    if float(pos.max()) + offset > network.edge_length_m - 1.0:
-        raise InputError(f"trace {trace.name!r}", f"trajectories reach {pos.max():.1f} m, beyond "
-                         f"the corridor built for the trace ({network.edge_length_m - offset:.1f} m)",
-                         "pass the trace the trajectories were simulated behind")
+    offset, network = _corridor(trace, 1, pos, net_dir)
     shape = read_lane_shape(network.path, CorridorNetwork.edge_id(0) + "_0")
     v = np.ascontiguousarray(speed[:, 1:])
     accel = (speed[:, 1:] - speed[:, :-1]) / step  # SUMO: SPEED2ACCEL(v - oldV)
     slope = vehicle_slope_deg(shape, pos[:, 1:] + offset, REPLAY_LENGTH_M)
     # as the replay checks SUMO's slope: the network must carry this trace's elevation
     cols = np.arange(0, t - 1, CHECK_EVERY_STEPS)
-    bad = np.abs(slope[:, cols] - _expected_slope_deg(trace, pos[:, cols + 1]))
-    if bad.size and bad.max() > SLOPE_TOL_DEG:
-        i, k = np.unravel_index(int(bad.argmax()), bad.shape)
-        raise EcosumoError(
-            f"the corridor network's slope for driver {int(i)} at {pos[i, cols[k] + 1]:.1f} m is "
-            f"{slope[i, cols[k]]:.4f} deg, the trace's profile gives "
-            f"{_expected_slope_deg(trace, pos[i, cols[k] + 1]):.4f} deg: the corridor network "
-            f"does not carry the elevation of trace {trace.name!r}")
+    rows = np.repeat(np.arange(n), cols.size)
+    _check_slope(slope[:, cols].ravel(), pos[:, cols + 1].ravel(), rows, trace)
     out = {}
     for cls in classes:  # steps 1..until of each window, summed in time order like the replay
         total_mg_s = native_model(cls).trip_sum_mg_s(v, accel, slope, until)
@@ -394,12 +385,7 @@ def _replay(speed: np.ndarray, pos: np.ndarray, trace: Trace, classes: tuple[str
                            "SUMO fuel in a separate worker process or after it closes")
     n, t = speed.shape
     c = len(classes)
-    offset = _start_offset(pos[:, 0])
-    network = build_corridor_network(trace, n, start_offset_m=offset, net_dir=net_dir)
-    if float(pos.max()) + offset > network.edge_length_m - 1.0:
-        raise InputError(f"trace {trace.name!r}", f"trajectories reach {pos.max():.1f} m, beyond "
-                         f"the corridor built for the trace ({network.edge_length_m - offset:.1f} m)",
-                         "pass the trace the trajectories were simulated behind")
+    offset, network = _corridor(trace, n, pos, net_dir)
     order = np.argsort(-until, kind="stable")  # drivers in order of window end, latest first
     until_sorted = until[order]
     n_active = np.searchsorted(-until_sorted, -np.arange(t + 1), side="right")  # until >= k
@@ -491,12 +477,31 @@ def _check(vehicle, veh: list[str], order: np.ndarray, rows: np.ndarray, k: int,
             f"replay of driver {int(drivers[r])} is at {got[r]:.9f} m after "
             f"step {k}, the input says {want[r]:.9f} m: positions must follow from the speeds by "
             "SUMO's update x[k] = x[k-1] + v[k]*dt (semi-implicit Euler)")
-    slope = np.array([vehicle.getSlope(veh[i]) for i in rows])
-    expect = _expected_slope_deg(trace, want)
-    bad = np.abs(slope - expect)
+    _check_slope(np.array([vehicle.getSlope(veh[i]) for i in rows]), want, drivers, trace)
+
+
+def _corridor(trace: Trace, n_edges: int, pos: np.ndarray,
+              net_dir: str | os.PathLike | None) -> tuple[float, CorridorNetwork]:
+    """The lane position of trace distance 0, and the corridor network the positions fit on."""
+    offset = _start_offset(pos[:, 0])
+    network = build_corridor_network(trace, n_edges, start_offset_m=offset, net_dir=net_dir)
+    if float(pos.max()) + offset > network.edge_length_m - 1.0:
+        raise InputError(f"trace {trace.name!r}", f"trajectories reach {pos.max():.1f} m, beyond "
+                         f"the corridor built for the trace ({network.edge_length_m - offset:.1f} m)",
+                         "pass the trace the trajectories were simulated behind")
+    return offset, network
+
+
+def _check_slope(slope_deg: np.ndarray, pos_m: np.ndarray, drivers: np.ndarray,
+                 trace: Trace) -> None:
+    """Slopes on the corridor (SUMO's or rebuilt from its lane) against the trace's profile."""
+    if slope_deg.size == 0:
+        return
+    expect = _expected_slope_deg(trace, pos_m)
+    bad = np.abs(slope_deg - expect)
     if bad.max() > SLOPE_TOL_DEG:
         r = int(bad.argmax())
         raise EcosumoError(
-            f"SUMO's slope for driver {int(drivers[r])} at {want[r]:.1f} m is {slope[r]:.4f} deg, "
-            f"the trace's profile gives {expect[r]:.4f} deg: the corridor network does not carry "
-            f"the elevation of trace {trace.name!r}")
+            f"the corridor's slope for driver {int(drivers[r])} at {pos_m[r]:.1f} m is "
+            f"{slope_deg[r]:.4f} deg, the trace's profile gives {expect[r]:.4f} deg: the "
+            f"corridor network does not carry the elevation of trace {trace.name!r}")

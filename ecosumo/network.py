@@ -120,15 +120,15 @@ def build_corridor_network(trace: Trace, n_edges: int, *, start_offset_m: float 
     """
     if n_edges < 1:
         raise EcosumoError(f"a corridor network needs at least one edge, got n_edges={n_edges}")
-    net_dir_arg = net_dir
+    # a network committed in the repository is used in place, unless a cache dir was chosen
+    look_in_repo = net_dir is None and not os.environ.get("ECOSUMO_NET_DIR")
     net_dir = Path(net_dir) if net_dir is not None else default_net_dir()
     length_m = edge_length_for(trace, start_offset_m)
     shifted = _shift_profile(trace, start_offset_m)
     key = _layout_key(shifted, n_edges, length_m)
     path = net_dir / f"corridor_{n_edges}x{int(length_m)}m_{key}.net.xml.gz"
-    shipped = DEFAULT_NET_DIR / path.name  # committed with the repository (read-only is fine)
-    if not path.exists() and net_dir_arg is None and not os.environ.get("ECOSUMO_NET_DIR") \
-            and shipped.exists():
+    shipped = DEFAULT_NET_DIR / path.name  # (read-only is fine)
+    if look_in_repo and not path.exists() and shipped.exists():
         return CorridorNetwork(shipped, n_edges, length_m)
     if path.exists():
         return CorridorNetwork(path, n_edges, length_m)

@@ -56,8 +56,8 @@ def test_native_rates_equal_sumo_step_for_step(replay):
     v = traj.speed_m_s[:, 1:]
     for cls in HBEFA:
         rec = rates[cls]
-        model = sumo_models.fuel_rate_model(cls)
-        got = model(v, rec["accel_m_s2"][:, 1:], rec["slope_deg"][:, 1:])
+        model = sumo_models.native_model(cls)
+        got = model.fuel_mg_s(v, rec["accel_m_s2"][:, 1:], rec["slope_deg"][:, 1:])
         want = rec["fuel_mg_s"][:, 1:]
         assert np.array_equal(got, want), (cls, np.abs(got - want).max())
         # the data exercise every branch: coasting zeros, idling and burning
@@ -107,7 +107,7 @@ def test_shipped_coefficients_are_those_in_the_installed_libsumo():
 
 def test_unknown_native_class_and_backend_are_clear_errors():
     with pytest.raises(InputError, match="no native model.*PHEMlight/PC_G_EU4"):
-        sumo_models.fuel_rate_model("PHEMlight/PC_G_EU4")
+        sumo_models.native_model("PHEMlight/PC_G_EU4")
     trace = leader_trace({"name": "udds", "trace": str(DATA / "cycles" / "udds.csv")}, 1.0)
     with pytest.raises(InputError, match="unknown backend 'fastest'"):
         em.fuel_l((np.zeros((1, 3)), np.zeros((1, 3))), trace, HBEFA[:1], step_s=1.0,

@@ -1,9 +1,9 @@
 """SUMO 1.28's emission models re-implemented (fuel only), equal to SUMO bit for bit.
 
 The study compares the paper's fuel model with SUMO's on every simulated driver. Replaying each
-trajectory in libsumo costs 2-34 us per driver-step (more on GPS traces with many shape points);
-these numba kernels cost ~110 ns per driver-step for the five classes of the shipped vehicles
-together (``benchmarks/bench_emissions.py``), and tests/test_sumo_models.py and
+trajectory in libsumo costs 19-34 us per driver-step for those five classes on the Bremen GPS
+track, whose lanes have many shape points; these numba kernels cost ~110 ns per driver-step
+(``benchmarks/bench_emissions.py``), and tests/test_sumo_models.py and
 tests/test_phemlight5_native.py check them against libsumo's ``vehicle.getFuelConsumption`` on
 real traces, step for step and trip total for trip total.
 
@@ -19,10 +19,7 @@ from __future__ import annotations
 
 import functools
 import tomllib
-from collections.abc import Callable
 from pathlib import Path
-
-import numpy as np
 
 from ecosumo.errors import InputError
 from ecosumo.sumo_models import hbefa
@@ -30,8 +27,6 @@ from ecosumo.sumo_models import hbefa
 MODELS_FILE = Path(__file__).resolve().parent.parent.parent / "data" / "sumo_emission_models.toml"
 #: PHEMlight5 classes with a native implementation (SUMO's data files are read at first use).
 PHEMLIGHT5_CLASSES: tuple[str, ...] = ("PHEMlight5/PC_EU4_G",)
-
-RateModel = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]
 
 
 @functools.cache
@@ -73,8 +68,3 @@ def native_model(cls: str):
     return hbefa.HBEFAModel(model, entry["fuel"], mass_kg=float(coast["mass_kg"]),
                             front_area_m2=hbefa.front_area_m2(float(coast["width_m"]),
                                                               float(coast["height_m"])))
-
-
-def fuel_rate_model(cls: str) -> RateModel:
-    """``rate(speed_m_s, accel_m_s2, slope_deg)`` [mg/s] of SUMO class ``cls``."""
-    return native_model(cls).fuel_mg_s

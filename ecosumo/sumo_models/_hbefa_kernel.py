@@ -28,8 +28,9 @@ POSITION_EPS_M = 0.1
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def coasting_decel(v, slope_deg, mass_kg, area_m2):
-    grad = COASTING_GRAVITY_M_S2 * math.sin(slope_deg * math.pi / 180.0)
+def coasting_decel(v, sin_slope, mass_kg, area_m2):
+    """SUMO's coasting threshold [m/s2, <= 0] at speed v and sin(slope)."""
+    grad = COASTING_GRAVITY_M_S2 * sin_slope
     incl = area_m2 / mass_kg * COAST_INCL_PER_AREA_MASS + COAST_INCL_OFFSET
     mass_term = COAST_PER_MASS * mass_kg
     pivot_term = COAST_PIVOT_M_S * incl
@@ -43,9 +44,10 @@ def coasting_decel(v, slope_deg, mass_kg, area_m2):
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def hbefa_rate(model, f, v, a_meas, slope_deg, mass_kg, area_m2):
     """Fuel [mg/s]; ``model`` 3 or 4, ``f`` the class's 6 or 7 coefficients."""
-    if v > COASTING_MIN_SPEED_M_S and a_meas < coasting_decel(v, slope_deg, mass_kg, area_m2):
+    sin_slope = math.sin(slope_deg * math.pi / 180.0)  # once: coasting rule and grade term
+    if v > COASTING_MIN_SPEED_M_S and a_meas < coasting_decel(v, sin_slope, mass_kg, area_m2):
         return 0.0
-    a = a_meas + GRAVITY_M_S2 * math.sin(slope_deg * math.pi / 180.0)
+    a = a_meas + GRAVITY_M_S2 * sin_slope
     if model == 4:
         return (f[0] + f[1] * v + f[2] * a + f[3] * v * v + f[4] * v * v * v + f[5] * a * v
                 + f[6] * a * v * v)

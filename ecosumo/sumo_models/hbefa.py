@@ -11,7 +11,7 @@ followers of real traces (tests/test_sumo_models.py): every step agrees bit for 
 - HBEFA3: ``max((f0 + f1 a v + f2 a^2 v + f3 v + f4 v^2 + f5 v^3) / 3.6, 0)`` [mg/s] (the HBEFA3
   fits are in g/h).
 - Coasting: zero fuel when ``v > 0.5 m/s`` and the *measured* acceleration is below SUMO's coasting
-  deceleration (:func:`coasting_decel_m_s2`), a line in v fitted by SUMO's authors to a reference
+  deceleration (``_hbefa_kernel.coasting_decel``), a line in v fitted by SUMO's authors to a reference
   vehicle model and scaled down proportionally below 10 km/h.
 
 The floating-point operations are done in SUMO's order so the results are identical, not just
@@ -24,13 +24,6 @@ from __future__ import annotations
 import numpy as np
 
 from ecosumo.sumo_models import _hbefa_kernel as _k
-from ecosumo.sumo_models._hbefa_kernel import (  # noqa: F401  (documented constants)
-    COASTING_FULL_SPEED_M_S,
-    COASTING_GRAVITY_M_S2,
-    COASTING_MIN_SPEED_M_S,
-    GRAVITY_M_S2,
-    HBEFA3_G_H_PER_MG_S,
-)
 
 #: Number of fuel coefficients of each model.
 N_COEFFICIENTS = {3: 6, 4: 7}
@@ -69,15 +62,3 @@ class HBEFAModel:
         n = np.ascontiguousarray(n_steps, dtype=np.int64)
         return _k.hbefa_trip_sums(self.model, self.coefficients, *arrays, n, self.mass_kg,
                                   self.front_area_m2)
-
-
-def coasting_decel_m_s2(speed_m_s, slope_deg, *, mass_kg: float, front_area_m2: float):
-    """SUMO's coasting threshold [m/s2, <= 0]: below it an HBEFA vehicle burns no fuel.
-
-    ``min(0, incl * v + c_m * mass + c - 20 * incl - 9.81 sin(slope))`` with
-    ``incl = area / mass * k1 + k2``, evaluated at 10 km/h and scaled by ``v / (10 km/h)`` below
-    that speed. ``mass_kg`` and ``front_area_m2`` are the vType's energy parameters.
-    """
-    v, s = np.broadcast_arrays(np.asarray(speed_m_s, float), np.asarray(slope_deg, float))
-    out = [_k.coasting_decel(vi, si, mass_kg, front_area_m2) for vi, si in zip(v.ravel(), s.ravel())]
-    return np.array(out).reshape(v.shape)
