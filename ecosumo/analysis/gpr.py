@@ -324,6 +324,7 @@ def _fit_gpr(x, y, *, basis: str, ard: bool, n_restarts: int, seed: int,
         raise InputError("fit_gpr: theta0", f"shape {first.shape}, the kernel has "
                          f"{kernel0.theta.shape}", "pass model.kernel.theta of a fit with the "
                          "same inputs and kernel")
+    from_pilot = False  # a fit from its pilot's optimum runs to scipy's tolerance, folds do not
     if optimize and pilot is not None and theta0 is None and hessian is None and n > 2 * pilot:
         take = np.linspace(0, n - 1, int(pilot)).round().astype(int)  # evenly spaced drivers
         first_fit = _fit_gpr(x_arr[take], y_arr[take], basis=basis, ard=ard, n_restarts=0,
@@ -332,6 +333,7 @@ def _fit_gpr(x, y, *, basis: str, ard: bool, n_restarts: int, seed: int,
         if np.all((pilot_theta > bounds[:, 0] + 1e-6) & (pilot_theta < bounds[:, 1] - 1e-6)):
             theta0 = first = pilot_theta  # else (sigma_f^2 = 1e4: the optimum on a bound, a
             hessian = likelihood_hessian(first_fit, y_arr[take])  # ridge to infinity) as without
+            from_pilot = True
     if optimize:
         starts = [first] + [rng.uniform(bounds[:, 0], bounds[:, 1])
                             for _ in range(int(n_restarts))]
@@ -340,7 +342,8 @@ def _fit_gpr(x, y, *, basis: str, ard: bool, n_restarts: int, seed: int,
         for i, start in enumerate(starts):
             if i == 0 and hessian is not None and theta0 is not None:
                 res = _preconditioned_lbfgsb(objective, start,
-                                             n * np.asarray(hessian, float), bounds)
+                                             n * np.asarray(hessian, float), bounds,
+                                             tolerance=None if from_pilot else LML_TOLERANCE)
             else:
                 res = minimize(objective, start, jac=True, method="L-BFGS-B",
                                bounds=bounds)  # Eq. (18)
@@ -387,29 +390,59 @@ def _fit_gpr(x, y, *, basis: str, ard: bool, n_restarts: int, seed: int,
     )
 
 
+class _LastCall:
+    """``objective`` remembering its last evaluation (L-BFGS-B's first call repeats a point
+    already evaluated for its tolerance)."""
+
+    def __init__(self, objective) -> None:
+        self.objective, self.key, self.value = objective, None, None
+
+    def __call__(self, theta: np.ndarray):
+        key = np.asarray(theta, float).tobytes()
+        if key != self.key:
+            self.key, self.value = key, self.objective(theta)
+        return self.value
+
+
 class _LeftBounds(Exception):
     """A preconditioned run heading far past a bound (``_preconditioned_lbfgsb``)."""
 
 
+#: Where the cross-validation folds' preconditioned L-BFGS-B runs (:func:`_preconditioned_lbfgsb`
+#: with ``tolerance``; a fit from its pilot runs to scipy's defaults) stop: when an iteration raises Eq. (19) by less than this
+#: [log-likelihood units] (``ftol`` = this / |-Eq. (19)| at the start) or the gradient in the
+#: whitened coordinates, where -Eq. (19) rises by about |g|^2 / 2, is below sqrt(2 x this).
+#: scipy's defaults (ftol 2.2e-9 relative, gtol 1e-5) ask for ~1e-6 and ~1e-10 here: far below
+#: what the data resolve (hyperparameters one standard error apart differ by ~0.5 in Eq. (19)).
+#: On paper.toml this halves the folds' evaluations (339 -> 178) and moves Table 5's CV R^2 and
+#: RMSE by at most 0.06 % of their 95 % interval widths (docs/statistics.md, issue 22). Not for
+#: the full fits: along an ARD length scale the data leave open, a stop 1e-3 short of the optimum
+#: moved the quick study's test-set KL by 3.7 % of its interval width.
+LML_TOLERANCE = 1e-3
+
+
 def _preconditioned_lbfgsb(objective, theta0: np.ndarray, hess: np.ndarray,
-                           bounds: np.ndarray, attempts: int = 4):
+                           bounds: np.ndarray, attempts: int = 4,
+                           tolerance: float | None = None):
     """Minimise ``objective`` (-Eq. (19) and its gradient) from a nearby optimum ``theta0``.
 
     L-BFGS-B on z with theta = start + C z, C = U diag(w)^-1/2 from the eigenvectors U and
     eigenvalues w of ``hess`` (a Hessian of the same likelihood on similar data, scaled to this
     n): in z the likelihood's long, curved ridge along (sigma_f, l) is about round, which
-    L-BFGS-B's first, identity Hessian assumes, so it converges in 5-12 evaluations instead of
-    15-40. The bounds are box bounds on theta, not on z, so they are kept by an active set:
+    L-BFGS-B's first, identity Hessian assumes, so it converges in 5-12 evaluations (3-8 to a
+    ``tolerance`` of 1e-3 in Eq. (19), e.g. ``LML_TOLERANCE``) instead of 15-40. The bounds are
+    box bounds on theta, not on z, so they are kept by an active set:
     hyperparameters at a bound (sigma_f^2 = 1e4 happens) are held there and the others
     optimised; one the optimum crosses is held at that bound next, one whose gradient no longer
     presses against its bound (Karush-Kuhn-Tucker) is released, and the run is repeated from
     there. After ``attempts`` such runs, after a run that fails (30 evaluations at most) or
     heads more than 1 (in log units) past a bound, or with a Hessian that is not positive
     definite on the free hyperparameters, L-BFGS-B runs on theta with its bounds from the last
-    point inside them. The same local maximum of the same likelihood, to the optimiser's
-    tolerance.
+    point inside them. The same local maximum of the same likelihood, to ``tolerance`` in
+    Eq. (19) if given (else, and in the hand-over run, to scipy's default tolerance).
     """
     lo, hi = bounds[:, 0], bounds[:, 1]
+    objective = _LastCall(objective)
     theta = np.clip(np.asarray(theta0, float), lo, hi)
     held_lo, held_hi = theta <= lo + 1e-6, theta >= hi - 1e-6
     theta = np.where(held_lo, lo, np.where(held_hi, hi, theta))
@@ -434,9 +467,13 @@ def _preconditioned_lbfgsb(objective, theta0: np.ndarray, hess: np.ndarray,
             last["g"] = g
             return f, c.T @ g[free]
 
+        options = {"maxfun": 30}
+        if tolerance is not None:
+            f_start = abs(objective(start)[0])  # remembered: L-BFGS-B's first call
+            options.update(ftol=tolerance / max(1.0, f_start), gtol=np.sqrt(2.0 * tolerance))
         try:
             res = minimize(in_z, np.zeros(int(free.sum())), jac=True, method="L-BFGS-B",
-                           options={"maxfun": 30})
+                           options=options)
         except _LeftBounds:
             spent += last.get("n", 0)
             break
