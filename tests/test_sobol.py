@@ -93,3 +93,34 @@ def test_sobol_n_must_be_a_power_of_two():
         with pytest.raises(InputError, match="power of two"):
             check_sobol_n(bad)
 
+
+
+def _salib_delta(x: np.ndarray, y: np.ndarray, seed: int, resamples: int) -> dict:
+    import contextlib
+    import io
+    import warnings
+
+    from SALib.analyze import delta as delta_analyze
+    with warnings.catch_warnings(record=True), contextlib.redirect_stdout(io.StringIO()):
+        return delta_analyze.analyze({"num_vars": x.shape[1], "names": list(NAMES[:x.shape[1]]),
+                                      "bounds": [[0.0, 1.0]] * x.shape[1]}, x, y,
+                                     num_resamples=resamples, seed=seed)
+
+
+@pytest.mark.parametrize("low", [0.1, -np.pi])
+def test_delta_rows_are_salibs_numbers(low):
+    """delta_indices' vectorised densities (issue 22) give SALib's delta.analyze to rounding, with
+    SALib's resamples: inputs > 0 as the drivers' (the fast path), and inputs with values <= 0
+    (SALib's "step" delta draws too: SALib itself runs)."""
+    rng = np.random.default_rng(11)
+    x = rng.uniform(low, np.pi, size=(700, 3))
+    y = ishigami(x)
+    rows = delta_indices({n: (low, np.pi) for n in NAMES}, NAMES, x, y, seed=3, resamples=12)
+    ref = _salib_delta(x, y, seed=3, resamples=12)
+    key = "delta_raw" if "delta_raw" in ref else "delta"
+    for i, row in enumerate(rows):
+        assert row["delta"] == pytest.approx(ref[key][i], rel=1e-12)
+        assert row["delta_high"] - row["delta"] == pytest.approx(ref[f"{key}_conf"][i], rel=1e-9)
+        assert row["S1"] == pytest.approx(ref["S1"][i], rel=1e-12)
+        assert row["S1_high"] - row["S1"] == pytest.approx(ref["S1_conf"][i], rel=1e-9)
+    assert len({row["delta"] for row in rows}) == 3  # three inputs, three different numbers

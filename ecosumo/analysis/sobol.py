@@ -15,8 +15,10 @@ a time. Two established measures answer the neighbouring questions:
   inputs, so the study's own Table 1 drivers serve (``SALib.analyze.delta``); SALib returns the
   first-order Sobol' index S1 from the same given-data estimator beside it.
 
-SALib's estimators are used as published; this module only shapes inputs and results. Pure
-numerical code: arrays in, rows (dicts) out.
+SALib's estimators are used as published; this module shapes inputs and results, and evaluates
+the delta estimator's kernel densities for SALib 1.6 as one array per resample instead of one
+``gaussian_kde`` per class (:func:`_raw_delta_and_s1`: SALib's numbers to rounding, with SALib's
+own resamples; 3-4x less CPU). Pure numerical code: arrays in, rows (dicts) out.
 """
 
 from __future__ import annotations
@@ -159,9 +161,11 @@ def delta_indices(ranges: Mapping[str, Sequence[float]], names: Sequence[str], x
         with warnings.catch_warnings(record=True), contextlib.redirect_stdout(io.StringIO()), \
                 contextlib.redirect_stderr(io.StringIO()), \
                 threadpool_limits(limits=1, user_api="blas"):
-            res = delta_analyze.analyze(problem(ranges, names), x, y,
-                                        num_resamples=int(resamples), conf_level=conf_level,
-                                        seed=int(seed))
+            res = _raw_delta_and_s1(x, y, int(resamples), conf_level, int(seed))
+            if res is None:  # a case the fast path does not cover: SALib itself
+                res = delta_analyze.analyze(problem(ranges, names), x, y,
+                                            num_resamples=int(resamples),
+                                            conf_level=conf_level, seed=int(seed))
     finally:
         warnings.formatwarning = formatter
     key = "delta_raw" if "delta_raw" in res else "delta"  # SALib >= 1.6 also has a "balanced" one
@@ -172,3 +176,98 @@ def delta_indices(ranges: Mapping[str, Sequence[float]], names: Sequence[str], x
         rows.append({"parameter": name, "delta": dv, "delta_low": dv - dc, "delta_high": dv + dc,
                      "S1": s1, "S1_low": s1 - s1c, "S1_high": s1 + s1c})
     return rows
+
+
+def _raw_delta_and_s1(x: np.ndarray, y: np.ndarray, resamples: int, conf_level: float,
+                      seed: int) -> dict | None:
+    """SALib 1.6's ``delta.analyze`` for what :func:`delta_indices` reads ("raw" delta, S1),
+    with its kernel density estimates vectorised; None where SALib itself must run.
+
+    SALib 1.6 estimates three deltas per input ("balanced", "raw", "step"; Plischke et al.
+    2013, eqs. 26 and 30) on bootstrap resamples drawn from numpy's global generator, with one
+    ``scipy.stats.gaussian_kde`` per bin per resample: ~1,200 small KDEs per scenario, ~0.7 s,
+    half of them for the "balanced" delta nobody reads. Here the resamples are drawn by SALib's
+    own ``obtain_resampled_subset``, ``sobol_first`` and ``sobol_first_conf`` in SALib's order
+    (so the "balanced" draws are made and discarded), and each resample's 1 + M densities
+    (Silverman's bandwidth, as ``gaussian_kde(..., bw_method="silverman")``) are one [n, 100]
+    array: the same numbers to rounding (``tests/test_sobol.py`` compares with SALib). Unlike
+    SALib, the seed is applied even when it is 0 (SALib then leaves numpy's global generator
+    unseeded: another number each run), and numpy's global generator is put back afterwards.
+    Not covered (None): SALib other than 1.6's three-mode layout, an input with enough values
+    <= 0 for SALib's "step" delta, or a resample SALib would refuse.
+    """
+    from SALib.analyze import delta as sd
+
+    if not all(hasattr(sd, f) for f in ("obtain_resampled_subset", "check_specified_bininfo",
+                                          "sobol_first", "sobol_first_conf")):
+        return None  # SALib 1.5: one mode, another order of draws
+    from scipy.stats import norm
+
+    n, d = x.shape
+    if np.ptp(y) == 0.0:
+        return None
+    exp = 2.0 / (7.0 + np.tanh((1500.0 - n) / 500.0))
+    m = np.linspace(0, n, int(np.round(min(int(np.ceil(n ** exp)), 48))) + 1)
+    grid = np.linspace(np.min(y), np.max(y), 100)
+    z_value = norm.ppf(0.5 + conf_level / 2)
+    state = np.random.get_state()
+    np.random.seed(seed)
+    out = {k: np.full(d, np.nan) for k in ("delta_raw", "delta_raw_conf", "S1", "S1_conf")}
+    try:
+        for i in range(d):
+            xi = x[:, i]
+            min_class = max(int(n * 0.005), 10)
+            if min(np.sum(xi <= 0), np.sum(xi > 0)) >= min_class:
+                return None  # SALib would also draw its "step" resamples
+            edges, _ = sd.check_specified_bininfo(bininfo=None, Xmin=xi.min(), Xmax=xi.max(),
+                                                  paramname=str(i))
+            for mode in ("balanced", "raw"):
+                draws = [sd.obtain_resampled_subset(xi, n, mode, edges, str(i), min_class)
+                         for _ in range(resamples + 1)]
+            d_hat = _delta_estimate(y[draws[0]], xi[draws[0]], m, grid)
+            boot = 2.0 * d_hat - np.array([_delta_estimate(y[r], xi[r], m, grid)
+                                           for r in draws[1:]])
+            out["delta_raw"][i] = boot.mean()
+            out["delta_raw_conf"][i] = z_value * boot.std(ddof=1)
+            ind = np.random.randint(n, size=n)
+            out["S1"][i] = sd.sobol_first(y[ind], xi[ind], m)
+            out["S1_conf"][i] = sd.sobol_first_conf(y, xi, m, resamples, conf_level, n)
+    except Exception:  # noqa: BLE001 - SALib's refusals (AnalysisError, ValueError): SALib's
+        return None  # own handling of them, from the start
+    finally:
+        np.random.set_state(state)
+    return out
+
+
+def _delta_estimate(y: np.ndarray, x: np.ndarray, m: np.ndarray, grid: np.ndarray) -> float:
+    """Plischke et al. (2013) eq. (26) as SALib's ``calc_delta``: half the L1 distance between
+    the density of y and that of y in each equal-count class of x (by rank), weighted by the
+    class's share; Gaussian KDEs with Silverman's bandwidth, classes with one value skipped."""
+    n = y.size
+    from scipy.stats import rankdata
+
+    cls = np.searchsorted(m, rankdata(x, method="ordinal"), side="left") - 1  # m[j] < rank <= m[j+1]
+    order = np.argsort(cls, kind="stable")
+    cls_sorted, y_sorted = cls[order], y[order]
+    starts = np.flatnonzero(np.r_[True, np.diff(cls_sorted) != 0])
+    counts = np.diff(np.r_[starts, n])
+    # each class's bandwidth (gaussian_kde: sd with ddof 1 x (3 n / 4)^(-1/5)); 0 where skipped
+    means = np.add.reduceat(y_sorted, starts) / counts
+    dev = y_sorted - np.repeat(means, counts)
+    var = np.add.reduceat(dev * dev, starts) / np.maximum(counts - 1, 1)
+    ptp = np.maximum.reduceat(y_sorted, starts) - np.minimum.reduceat(y_sorted, starts)
+    keep = ptp != 0.0
+    sigma = np.sqrt(var) * (counts * 0.75) ** -0.2
+    whole = _gauss_density(y, np.std(y, ddof=1) * (n * 0.75) ** -0.2, grid)
+    rows = np.repeat(np.where(keep, sigma, 1.0), counts)
+    k = np.exp(-0.5 * ((grid[None, :] - y_sorted[:, None]) / rows[:, None]) ** 2)
+    k /= (rows * np.sqrt(2.0 * np.pi) * np.repeat(counts, counts))[:, None]
+    per_class = np.add.reduceat(k, starts, axis=0)
+    l1 = np.trapezoid(np.abs(whole[None, :] - per_class), grid, axis=1)
+    return float(np.sum((counts / (2.0 * n) * l1)[keep]))
+
+
+def _gauss_density(y: np.ndarray, sigma: float, grid: np.ndarray) -> np.ndarray:
+    k = np.exp(-0.5 * ((grid[None, :] - y[:, None]) / sigma) ** 2)
+    return k.sum(axis=0) / (y.size * sigma * np.sqrt(2.0 * np.pi))
+
