@@ -1,7 +1,8 @@
 """Wall time of whole studies and peak memory of the 100k-driver streaming study.
 
 Run by hand (not in CI):  .venv/bin/python benchmarks/bench_study.py [--skip-sumo] [--skip-100k]
-    [--skip-cold] [--skip-one-worker] [--no-emissions-row]
+    [--skip-cold] [--skip-one-worker] [--skip-ev] [--skip-engines] [--skip-personal]
+    [--no-emissions-row]
 
 Each study runs as its own `ecosumo run` process (workers = 2, one per core), end to end: batches,
 statistics and the HTML report (the 100k study without a report). The table gives its wall time,
@@ -10,8 +11,11 @@ workers together, sampled from /proc every 0.25 s). "cold numba cache" points NU
 empty directory, as on a fresh install: every kernel is compiled during that run.
 
 Below the table, issue 22's ratios beside their targets, from the runs of this one invocation:
-wall / simulate of the fast paper.toml study, SUMO engine over fast engine end to end, and the
-fast study on 1 worker over 2, each with the breakdown of the stages (simulate = the study's
+wall / simulate of the fast paper.toml study, SUMO engine over fast engine end to end, the
+fast study on 1 worker over 2, SUMO / fast per driver-step at 1,000 drivers
+(``bench_engines.py --sizes 1000``, run after the studies; ``--skip-engines``) and the personal
+answer's wall time (``bench_commute.py``'s timing; ``--skip-personal``), each with the
+breakdown of the stages (simulate = the study's
 batches; the Sobol' design, collect, statistics and report are the other stages; "other" is
 the rest of the wall time: process start, trace checks, writing the manifest).
 """
@@ -21,6 +25,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import re
 import resource
 import shutil
 import subprocess
@@ -142,11 +147,33 @@ def issue22_ratios(rows: dict) -> list[str]:
                    "workers: run it on a quiet machine)")
     else:
         out.append("  fast paper.toml, 1 worker / 2 workers: not measured (--skip-one-worker)")
-    out.append("  SUMO / fast per driver-step at 1,000 drivers (target >= 250): "
-               "benchmarks/bench_engines.py")
-    out.append("  personal answer, a week of 8 commutes x 100 drivers (target <= 30 s): "
-               "benchmarks/bench_commute.py")
+    engines = rows.get("bench_engines")
+    if engines:
+        out += ["  " + line.strip() for line in engines.splitlines()
+                if line.startswith("issue 22") or "in CPU time" in line]
+    else:
+        out.append("  SUMO / fast per driver-step at 1,000 drivers (target >= 250): not measured "
+                   "(--skip-engines; benchmarks/bench_engines.py)")
+    personal = rows.get("bench_commute")
+    if personal:
+        stages = re.findall(r"^\| (fit[^|]*|advise[^|]*) \| ([\d.]+) \|$", personal, re.M)
+        total = sum(float(v) for _, v in stages)
+        out.append(f"  personal answer, a week of 8 commutes x 100 drivers: {total:5.1f} s wall "
+                   f"(target <= 30 s)   {'met' if stages and total <= 30 else 'NOT met'}; "
+                   + " + ".join(f"{k.strip()} {float(v):.1f}" for k, v in stages))
+    else:
+        out.append("  personal answer, a week of 8 commutes x 100 drivers (target <= 30 s): not "
+                   "measured (--skip-personal; benchmarks/bench_commute.py)")
     return out
+
+
+def side_benchmark(script: str, *args: str) -> str:
+    """stdout of another benchmark script of this folder, run as its own process."""
+    proc = subprocess.run([sys.executable, str(ROOT / "benchmarks" / script), *args],
+                          capture_output=True, text=True)
+    if proc.returncode:
+        raise SystemExit(f"{script} failed with exit code {proc.returncode}:\n{proc.stderr}")
+    return proc.stdout
 
 
 def main() -> None:
@@ -160,6 +187,10 @@ def main() -> None:
     parser.add_argument("--skip-ev", action="store_true",
                         help="leave out paper_ev.toml (the paper's design with two electric cars "
                              "beside its two, issue 24) on the fast engine")
+    parser.add_argument("--skip-engines", action="store_true",
+                        help="leave out bench_engines.py at 1,000 drivers (the per-driver-step ratio)")
+    parser.add_argument("--skip-personal", action="store_true",
+                        help="leave out bench_commute.py's timing (the personal answer's wall time)")
     parser.add_argument("--no-emissions-row", action="store_true",
                         help="also time paper.toml without the SUMO emission comparison")
     args = parser.parse_args()
@@ -207,8 +238,15 @@ def main() -> None:
           "1-minute load average, the higher of before and after the run")
     print("report %: the HTML report's share of the study's wall time (issue 9: at most 15 %)")
     print("peak MB: resident memory of the whole process tree (main + workers), sampled every 0.25 s")
+    side = {}
+    if not args.skip_engines:
+        side["bench_engines"] = side_benchmark("bench_engines.py", "--sizes", "1000")
+        print("done: bench_engines.py --sizes 1000", file=sys.stderr)
+    if not args.skip_personal:
+        side["bench_commute"] = side_benchmark("bench_commute.py")
+        print("done: bench_commute.py", file=sys.stderr)
     print()
-    print("\n".join(issue22_ratios(dict(rows))))
+    print("\n".join(issue22_ratios({**dict(rows), **side})))
 
 
 if __name__ == "__main__":
