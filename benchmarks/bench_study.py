@@ -225,16 +225,18 @@ def main() -> None:
             rows.append((label, r))
             shutil.rmtree(out)
             print(f"done: {label}: {r['wall_s']:.1f} s", file=sys.stderr)
-    print(f"{'study':<44} {'wall s':>8} {'CPU s':>7} {'load':>5} {'simulate s':>11} {'design s':>9} {'collect s':>10} "
+    print(f"{'study':<44} {'wall s':>8} {'CPU s':>7} {'cores':>5} {'load':>5} {'simulate s':>11} {'design s':>9} {'collect s':>10} "
           f"{'analyse s':>10} {'report s':>9} {'report %':>9} {'peak MB':>8}")
     for label, r in rows:
         report_s = r.get("report", float("nan"))
-        print(f"{label:<44} {r['wall_s']:8.1f} {r['cpu_total_s']:7.1f} {max(r['load']):5.1f} "
+        print(f"{label:<44} {r['wall_s']:8.1f} {r['cpu_total_s']:7.1f} "
+              f"{r['cpu_total_s'] / r['wall_s']:5.2f} {max(r['load']):5.1f} "
               f"{r.get('simulation', float('nan')):11.1f} "
               f"{r.get('sobol_design', float('nan')):9.1f} {r.get('collect', float('nan')):10.1f} "
               f"{r.get('analysis', float('nan')):10.1f} {report_s:9.1f} "
               f"{report_s / r['wall_s'] * 100:9.1f} {r['peak_mb']:8.0f}")
-    print("CPU s: user + system time of the study's process and all its workers; load: the "
+    print("CPU s: user + system time of the study's process and all its workers; cores: CPU s / "
+          "wall s, the cores the study kept busy on average (at most 2 here); load: the "
           "1-minute load average, the higher of before and after the run")
     print("report %: the HTML report's share of the study's wall time (issue 9: at most 15 %)")
     print("peak MB: resident memory of the whole process tree (main + workers), sampled every 0.25 s")
