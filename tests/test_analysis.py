@@ -29,6 +29,7 @@ from ecosumo.analysis import (
     select_features,
 )
 from ecosumo.analysis import _gpr_kernel
+from ecosumo.analysis.kl import kl_divergence_rows
 from ecosumo.analysis.gpr_likelihood import (JITTER, FastObjective, basis_matrix, matern52_ky,
                                              posterior)
 from ecosumo.errors import InputError
@@ -460,6 +461,21 @@ def test_kl_identical_samples_is_zero_and_shift_increases_it():
     assert half == pytest.approx(0.125, rel=0.3)
     assert one == pytest.approx(0.5, rel=0.3)
     assert same < half < one
+
+
+def test_kl_rows_are_kl_divergence_row_by_row():
+    """kl_divergence_rows (every bootstrap resample at once) gives kl_divergence of each row pair
+    bit for bit: values on the bin edges, ties, a row whose pooled range is one value."""
+    rng = np.random.default_rng(23)
+    p = np.round(rng.normal(3.0, 1.0, (40, 300)), 1)  # many ties and values on edges
+    q = p + np.round(rng.normal(0.2, 0.5, p.shape), 1)
+    p[0], q[0] = 2.5, 2.5  # one value only: histogram_bin_edges widens the range by 0.5
+    p[1, :10], q[1, -10:] = p[1].min() - 1.0, q[1].max() + 1.0  # extremes on the outer edges
+    for bins in (1, 7, 23):
+        rows = kl_divergence_rows(p, q, bins=bins)
+        expected = [kl_divergence(p[r], q[r], bins=bins) for r in range(p.shape[0])]
+        assert rows.tolist() == expected
+    assert len(set(rows.tolist())) > 30  # the rows differ: not one number repeated
 
 
 def test_kl_binning_and_smoothing():

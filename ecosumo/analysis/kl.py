@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ecosumo.analysis._kl_kernel import row_bin_counts
 from ecosumo.errors import InputError
 
 #: Added to every bin count of both samples before normalising (Jeffreys prior).
@@ -119,14 +120,11 @@ def kl_divergence_rows(p_rows: np.ndarray, q_rows: np.ndarray, *, bins: int,
     same = first == last  # histogram_bin_edges widens an empty range by 0.5 each way
     first, last = np.where(same, first - 0.5, first), np.where(same, last + 0.5, last)
     edges = np.linspace(first, last, k + 1, endpoint=True, axis=1)  # [B, k + 1]
-    inner = edges[:, 1:-1]
     out = []
     for arr in (p_arr, q_arr):
-        idx = np.zeros(arr.shape, dtype=np.int64)  # bin of each value: inner edges <= it
-        for j in range(inner.shape[1]):
-            idx += arr >= inner[:, j:j + 1]
-        counts = np.bincount((idx + k * np.arange(b)[:, None]).ravel(),
-                             minlength=b * k).reshape(b, k) + pseudocount
+        counts = np.zeros((b, k), dtype=np.int64)  # bin of each value: inner edges <= it
+        row_bin_counts(np.ascontiguousarray(arr), edges, counts)
+        counts = counts + pseudocount
         out.append(counts / counts.sum(axis=1, keepdims=True))
     p, q = out
     return np.sum(p * np.log(p / q), axis=1)  # pseudocount > 0: no empty bin to mask
