@@ -446,15 +446,13 @@ def _weighted_midranks(values: np.ndarray, counts: np.ndarray) -> np.ndarray:
     and so do values equal in the sample itself; values absent from a resample get a rank that
     their zero weight then ignores. O(B n) after one sort: the resample is never expanded.
     """
+    from ecosumo.analysis._rank_kernel import weighted_midranks  # numba, loaded here only
+
     order = np.argsort(values, kind="stable")
     sv = values[order]
-    new = np.r_[True, sv[1:] != sv[:-1]]
-    starts = np.flatnonzero(new)
-    group = np.cumsum(new) - 1  # tie group of each sorted value
-    per_group = np.add.reduceat(counts[:, order], starts, axis=1).astype(float)  # [B, G]
-    mid = np.cumsum(per_group, axis=1) - per_group + (per_group + 1.0) / 2.0
+    starts = np.flatnonzero(np.r_[True, sv[1:] != sv[:-1], True])  # tie groups, and n
     ranks = np.empty(counts.shape, dtype=float)
-    ranks[:, order] = mid[:, group]
+    weighted_midranks(order, starts, np.ascontiguousarray(counts), ranks)
     return ranks
 
 

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from ecosumo.analysis._kl_kernel import row_bin_counts
 from ecosumo.errors import InputError
 
 #: Added to every bin count of both samples before normalising (Jeffreys prior).
@@ -105,6 +104,9 @@ def kl_divergence_rows(p_rows: np.ndarray, q_rows: np.ndarray, *, bins: int,
     also v = e_k, as ``numpy.histogram``), the same sums (half-integer counts, exact) and the
     same row sums of P log(P / Q), without B calls of ``numpy.histogram`` (sorting each row).
     """
+    # the numba kernel, loaded here only: kl_divergence's and intervals' other callers need none
+    from ecosumo.analysis._kl_kernel import row_bin_counts
+
     p_arr = np.asarray(p_rows, dtype=float)
     q_arr = np.asarray(q_rows, dtype=float)
     k = int(bins)
