@@ -57,16 +57,35 @@ def png_bytes(fig: Figure) -> bytes:
     ``Figure.savefig`` draws a figure with a layout engine twice (a pass without output to lay
     it out, then the real one); one ``canvas.draw()`` lays out and renders in the same pass, and
     its buffer is the same image, pixel for pixel (checked on every figure of a paper.toml
-    report), for about 17 % less time.
+    report), for about 17 % less time. The pixels are encoded by :func:`encode_png`.
     """
     from matplotlib.backends.backend_agg import FigureCanvasAgg  # matplotlib: only to draw
-    from matplotlib.image import imsave  # matplotlib: only to draw
 
     fig.set_dpi(DPI)
     canvas = FigureCanvasAgg(fig)
     canvas.draw()
+    return encode_png(np.asarray(canvas.buffer_rgba()))
+
+
+#: zlib level of the PNGs: 3 of 9 encodes a paper.toml report's 16 figures in 0.6 of the time
+#: of the default 6, the files 4 % larger (measured for issue 22: benchmarks/bench_report.py).
+PNG_COMPRESS_LEVEL = 3
+
+
+def encode_png(rgba: np.ndarray) -> bytes:
+    """An Agg buffer (rows x columns x RGBA, uint8) as PNG bytes, at :data:`DPI`.
+
+    An opaque image (every figure on its white background) is written as RGB: the same pixels
+    in three quarters of the data, so it encodes faster and is smaller; one with any
+    transparency keeps its alpha channel. Pillow (matplotlib's own PNG writer, a dependency
+    of matplotlib) encodes it.
+    """
+    from PIL import Image  # Pillow, matplotlib's dependency: only to draw
+
+    opaque = bool((rgba[..., 3] == 255).all())
+    image = Image.fromarray(np.ascontiguousarray(rgba[..., :3] if opaque else rgba))
     buffer = io.BytesIO()
-    imsave(buffer, np.asarray(canvas.buffer_rgba()), format="png", dpi=DPI)
+    image.save(buffer, format="png", dpi=(DPI, DPI), compress_level=PNG_COMPRESS_LEVEL)
     return buffer.getvalue()
 
 
@@ -143,6 +162,19 @@ def _grid(n: int, ncols: int, *, panel_w: float = 5.0, panel_h: float = 3.4,
     return fig, list(axes[:n])
 
 
+def _title(ax, text: str, **kwargs) -> None:
+    """``ax.set_title(text, **kwargs)`` at the height matplotlib gives it, 1.0 (the panel's top,
+    plus its pad), stated rather than searched for.
+
+    Without ``y`` matplotlib looks at every draw whether tick labels above the panel (none here:
+    the x ticks are at the bottom) or the y axis's offset text push the title up, measuring every
+    y tick label once more for each title: 14 % of the drawing time of a paper.toml report's
+    figures, which come out pixel for pixel the same with ``y`` given (issue 22). (An offset
+    text, "1e-5" above a y axis whose values span far less than their size, is not avoided.)
+    """
+    ax.set_title(text, y=1.0, **kwargs)
+
+
 def speed_panels(panels: Mapping[str, Sequence[tuple[str, np.ndarray, np.ndarray]]], *,
                  x_label: str, title: str) -> Figure:
     """Figs. 4-5: speed against time or distance, one panel per group of traces.
@@ -156,7 +188,7 @@ def speed_panels(panels: Mapping[str, Sequence[tuple[str, np.ndarray, np.ndarray
     for ax, (name, lines) in zip(axes, panels.items()):
         for label, x, v in lines:
             ax.plot(x, v, lw=0.8, label=label)
-        ax.set_title(name)
+        _title(ax, name)
         ax.set_xlabel(x_label)
         ax.set_ylabel("speed [m/s]")
         ax.grid(alpha=0.3)
@@ -235,7 +267,7 @@ def trip_distances(panels: Sequence[dict], *, title: str, ncols: int = 2) -> Fig
                 ax.axvline(x, color="k", ls="--", lw=0.8)
         ax.plot([], [], color="k", ls="--", lw=0.8,
                 label=f"requirement ±{p['tolerance_pct']:g} % = ±{tol:.0f} m")
-        ax.set_title(p["title"])
+        _title(ax, p["title"])
         ax.set_xlabel("trip distance − leader's [m]")
         ax.set_ylabel("drivers")
         ax.legend(fontsize="small")
@@ -255,7 +287,7 @@ def dcor_against_drivers(panels: Sequence[tuple[str, Mapping[str, tuple[np.ndarr
         for p, (n, r) in curves.items():
             ax.plot(n, r, marker=".", lw=1.0, label=SHORT_NAMES.get(p, p))
         ax.axhline(0.0, color="k", lw=0.5)
-        ax.set_title(name)
+        _title(ax, name)
         ax.set_xlabel("number of drivers")
         ax.set_ylabel("bias-corrected dCor² [-]")
         ax.grid(alpha=0.3)
@@ -282,7 +314,7 @@ def fuel_vs_acceleration(panels: Sequence[dict], *, title: str, ncols: int) -> F
             x = np.linspace(a.min(), a.max(), 200)
             ax.plot(x, np.polyval(p["coefficients"], x), color="red", lw=1.2,
                     label="quintic, eq. (10)")
-        ax.set_title(p["title"])
+        _title(ax, p["title"])
         ax.set_xlabel(PARAMETER_LABELS["a_m_s2"])
         ax.set_ylabel(said(p.get("unit"), "trip fuel [L]"))
         ax.grid(alpha=0.3)
@@ -334,7 +366,7 @@ def predicted_vs_observed(panels: Sequence[dict], *, title: str, ncols: int) -> 
             allv = np.concatenate([np.asarray(x, float) for x in pts])
             lo, hi = allv.min(), allv.max()
             ax.plot([lo, hi], [lo, hi], color="tab:blue", lw=1.2, label="perfect prediction")
-        ax.set_title(p["title"])
+        _title(ax, p["title"])
         ax.set_xlabel(said(p.get("unit"), "simulated trip fuel [L]"))
         ax.set_ylabel(said(p.get("unit"), "GPR-predicted trip fuel [L]"))
         ax.grid(alpha=0.3)
@@ -361,7 +393,7 @@ def predicted_distributions(panels: Sequence[dict], *, title: str, ncols: int) -
         edges = np.asarray(p["edges"], float)
         ax.stairs(p["p"], edges, color="tab:blue", lw=1.4, label="true P (simulated)")
         ax.stairs(p["q"], edges, color="red", lw=1.2, ls="--", label="predicted Q (GPR)")
-        ax.set_title(p["title"])
+        _title(ax, p["title"])
         ax.set_xlabel(said(p.get("unit"), "trip fuel [L]"))
         ax.set_ylabel("probability per bin [-]")
         ax.grid(alpha=0.3)
@@ -418,7 +450,7 @@ def emission_scatter(panels: Sequence[dict], *, title: str, ncols: int) -> Figur
             allv.append(yr)
         v = np.concatenate(allv)
         ax.plot([v.min(), v.max()], [v.min(), v.max()], color="k", lw=0.8, label="1:1")
-        ax.set_title(p["title"])
+        _title(ax, p["title"])
         ref = "ecosumo's electric model" if p.get("unit") == "kWh" else "paper model eq. (5)"
         ax.set_xlabel(said(p.get("unit"), f"{ref}: fuel − its mean [%]"))
         ax.set_ylabel(said(p.get("unit"), "SUMO model: fuel − its mean [%]"))
@@ -449,7 +481,7 @@ def route_fuel(vehicles: Sequence[str], per_vehicle: Mapping[str, Sequence[tuple
             ax = axes[i, j]
             ax.boxplot([r[col] for r in rows], tick_labels=labels)
             ax.set_ylabel(said((units or {}).get(v), label))
-            ax.set_title(v if i == 0 else f"{v}: per distance")
+            _title(ax, v if i == 0 else f"{v}: per distance")
             ax.tick_params(axis="x", labelrotation=30, labelsize="small")
             ax.grid(alpha=0.3, axis="y")
     return fig
@@ -507,7 +539,7 @@ def sensitivity_bars(panels: Sequence[dict], *, title: str, ncols: int) -> Figur
             ax.bar(x, v, width, label=label, yerr=np.clip(err, 0.0, None), capsize=2)
         ax.set_xticks(np.arange(len(params)), [SHORT_NAMES.get(q, q) for q in params])
         ax.axhline(0.0, color="k", lw=0.5)
-        ax.set_title(p["title"], fontsize="medium")
+        _title(ax, p["title"], fontsize="medium")
         ax.set_ylabel("index [-]")
         ax.grid(alpha=0.3, axis="y")
         ax.legend(fontsize="small")
