@@ -211,7 +211,7 @@ def _read_rows(path: Path, required: tuple[str, ...]
             rows, lines = [], []
             limit = max_trace_rows()
             for row in reader:
-                if not row or all(not c.strip() for c in row):
+                if not row or not "".join(row).strip():  # a blank line, or only commas
                     continue
                 rows.append(row)
                 lines.append(reader.line_num)
@@ -250,9 +250,12 @@ def _is_number(cell: str) -> bool:
     return True
 
 
-def read_columns(path: Path, required: tuple[str, ...], optional: tuple[str, ...] = ()
-                 ) -> tuple[dict[str, np.ndarray], list[int]]:
+def read_columns(path: Path, required: tuple[str, ...], optional: tuple[str, ...] = (), *,
+                 text: tuple[str, ...] = ()) -> tuple[dict[str, np.ndarray], list[int]]:
     """Numeric columns of a CSV file by name, with the file line of each row.
+
+    ``text`` names columns returned as their cells (stripped strings, a list) instead, when the
+    header has them (the caller says what a missing one means), read in the same pass.
 
     Raises :class:`InputError` naming the file and line for an empty file, a missing column, a
     short row or a value that is not a number.
@@ -272,15 +275,26 @@ def read_columns(path: Path, required: tuple[str, ...], optional: tuple[str, ...
         raise InputError(where, f"no data rows after the header ({','.join(header)}): the file "
                          "holds no samples", "give at least two samples, one row each below "
                          "the header")
-    wanted = [c for c in required + optional if c in header]
+    wanted = [c for c in required + optional + text if c in header]
     idx = {c: header.index(c) for c in wanted}
-    out = {c: np.empty(len(rows)) for c in wanted}
+    width = max(idx.values()) + 1
+    out: dict = {}
+    if all(len(row) >= width for row in rows):
+        out = {c: [row[j].strip() for row in rows] for c, j in idx.items()}
+        if all(all(map(_NUMBER.match, out[c])) for c in idx if c not in text):
+            # every cell a number (an empty cell or "5_0" does not match): numpy converts them
+            return {c: v if c in text else np.array(v, dtype=float) for c, v in out.items()}, lines
+    # a short row, an empty cell or a bad one: row by row, so the first in the file is named
+    out = {c: [] if c in text else np.empty(len(rows)) for c in wanted}
     for k, (row, line) in enumerate(zip(rows, lines)):
         for c, j in idx.items():
             if j >= len(row):
                 raise InputError(f"{where}, line {line}", f"row has no value for column {c}",
                                  "every row needs every column")
-            out[c][k] = parse_number(row[j], f"{where}, line {line}", c)
+            if c in text:
+                out[c].append(row[j].strip())
+            else:
+                out[c][k] = parse_number(row[j], f"{where}, line {line}", c)
     return out, lines
 
 

@@ -23,6 +23,8 @@ from __future__ import annotations
 
 import csv
 import datetime as dt
+import functools
+import hashlib
 import os
 import re
 from pathlib import Path
@@ -77,6 +79,10 @@ def _parse_ts(text: str, where: str) -> dt.datetime:
 def read_logger_day(path: str | os.PathLike) -> tuple[np.ndarray, np.ndarray]:
     """Timestamps and speeds of one logger day file.
 
+    A day file already read in this process, with the same contents (a hash of its bytes, so
+    an edited file is read again however quickly it was rewritten), is not parsed again: the
+    report's Figs. 4-6 read the same week of files three times (issue 22).
+
     Returns
     -------
     timestamps : ndarray of datetime64[s]
@@ -91,35 +97,42 @@ def read_logger_day(path: str | os.PathLike) -> tuple[np.ndarray, np.ndarray]:
         duplicate or non-monotonic timestamps, negative or absurd speed (file and line named).
     """
     path = Path(path)
-    where = str(path)
-    cols, lines = _read_logger_columns(path)
-    stamps, speed_mph = cols
-    labels = [f"line {n}" for n in lines]
-    secs = (stamps - stamps[0]).astype("timedelta64[s]").astype(float)
-    speed = speed_mph * M_S_PER_MPH
-    check_samples(where, secs, speed, labels)
+    try:
+        digest = hashlib.blake2b(path.read_bytes(), digest_size=16).digest()
+    except OSError:
+        digest = None  # the reader says what is wrong
+    stamps, speed = _read_logger_day(str(path), digest) if digest else _parse_logger_day(path)
+    return stamps.copy(), speed.copy()  # the cached arrays stay as read
+
+
+@functools.lru_cache(maxsize=64)
+def _read_logger_day(path: str, digest: bytes) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`_parse_logger_day`, once per file path and contents (an error is not cached); the
+    arrays are read-only, so no caller can change what the next one gets."""
+    stamps, speed = _parse_logger_day(Path(path))
+    stamps.setflags(write=False)
+    speed.setflags(write=False)
     return stamps, speed
 
 
-def _read_logger_columns(path: Path) -> tuple[tuple[np.ndarray, np.ndarray], list[int]]:
+def _parse_logger_day(path: Path) -> tuple[np.ndarray, np.ndarray]:
     where = str(path)
-    # read_columns handles numbers; the timestamp column is read separately as text.
-    nums, lines = read_columns(path, ("speed_mph",))
-    with open(path, newline="", encoding="utf-8-sig") as fh:
-        reader = csv.reader(fh)
-        header = [h.strip() for h in next(reader)]
-        if "timestamp" not in header:
-            raise InputError(where, "missing column timestamp", "a CMAP logger day file needs "
-                             "timestamp,speed_mph")
-        j = header.index("timestamp")
-        texts = [row[j] for row in reader if row and any(c.strip() for c in row)]
+    nums, lines = read_columns(path, ("speed_mph",), text=("timestamp",))
+    if "timestamp" not in nums:
+        raise InputError(where, "missing column timestamp", "a CMAP logger day file needs "
+                         "timestamp,speed_mph")
+    texts = nums["timestamp"]
     try:
-        stamps = np.array([s.strip() for s in texts], dtype="datetime64[s]")
+        stamps = np.array(texts, dtype="datetime64[s]")
     except ValueError:  # find the bad one for the message
         for text, line in zip(texts, lines):
             _parse_ts(text, f"{where}, line {line}")
         raise InputError(where, "unreadable timestamps") from None
-    return (stamps, nums["speed_mph"]), lines
+    labels = [f"line {n}" for n in lines]
+    secs = (stamps - stamps[0]).astype("timedelta64[s]").astype(float)
+    speed = nums["speed_mph"] * M_S_PER_MPH
+    check_samples(where, secs, speed, labels)
+    return stamps, speed
 
 
 def read_trips_table(path: str | os.PathLike) -> list[dict]:
