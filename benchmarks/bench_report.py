@@ -1,7 +1,7 @@
 """CPU time of the HTML report of one results folder, part by part (issue 22).
 
 Run by hand (not in CI):
-    .venv/bin/python benchmarks/bench_report.py DIR [--before REV] [--repeats 3]
+    .venv/bin/python benchmarks/bench_report.py DIR [--before REV] [--repeats 3] [--pool 2]
 
 DIR is a finished results folder, e.g. of ``ecosumo run paper --engine fast --out DIR``. The
 report of a copy of DIR (DIR itself is not touched) is written with
@@ -18,7 +18,8 @@ reading), the figures' total split into building (the figure functions, traces l
 drawing (matplotlib's ``FigureCanvasAgg.draw``) and the PNG (encoding and writing), the rest
 (reading the results folder, the tables, the HTML) and the total. Each cell is the smallest
 over the repeats (the machine is shared: the least disturbed run). PNG sizes are this
-checkout's.
+checkout's. The last row is the report as a study writes it, on the study's worker pool
+(``--pool N``, CHILD_POOL): each worker imports matplotlib and reads the traces it draws.
 """
 
 from __future__ import annotations
@@ -88,18 +89,55 @@ print(json.dumps({"package": ecosumo.__file__, "import_report_s": t_import, "war
                   "traces_s": spent["traces"], "write_report_s": total}))
 """
 
+#: The report as a study writes it (``--pool N``): on a ``WorkerPool`` of N workers that have
+#: imported what a study's workers import before its report stage (the orchestrator and the
+#: tables, whose functions they ran), its CPU time the manifest's way (``tree_cpu_s``: this
+#: process and its workers), as ``manifest["cpu_s"]["report"]`` records it.
+CHILD_POOL = r"""
+import importlib, json, sys, time
+from pathlib import Path
+def warm(seconds):
+    for name in ("ecosumo.study.orchestrator", "ecosumo.study.tables"):
+        importlib.import_module(name)
+    time.sleep(seconds)  # so that each worker gets one of these
+if __name__ == "__main__":  # (the spawned workers import this file to find warm)
+    import ecosumo
+    from ecosumo.report import html
+    from ecosumo.study.pool import WorkerPool, tree_cpu_s
+    with WorkerPool(int(sys.argv[2])) as pool:
+        for f in [pool.submit(warm, 1.0) for _ in range(pool.workers)]:
+            f.result()
+        t0 = tree_cpu_s()
+        html.write_report(Path(sys.argv[1]), pool=pool)
+        cpu = tree_cpu_s() - t0
+    print(json.dumps({"package": ecosumo.__file__, "pool_s": cpu}))
+"""
 
-def run_once(package_root: Path, folder: Path) -> dict:
-    """One fresh process writing the report of ``folder`` with the package at ``package_root``."""
+
+def run_pool(package_root: Path, folder: Path, workers: int) -> float:
+    """Tree CPU seconds of one report written on a fresh pool of ``workers`` (CHILD_POOL)."""
+    return _child(CHILD_POOL, package_root, folder, str(workers))["pool_s"]
+
+
+def _child(code: str, package_root: Path, folder: Path, *args: str) -> dict:
+    """Run ``code`` in a fresh process with the package at ``package_root``; its JSON line."""
     env = {**os.environ, "PYTHONPATH": str(package_root)}
-    # run in package_root: ``python -c`` puts its working directory first on the path
-    proc = subprocess.run([sys.executable, "-c", CHILD, str(folder)], env=env, cwd=package_root,
-                          capture_output=True, text=True, check=False)
+    script = folder.parent / "child.py"  # a file: spawned workers import their __main__
+    script.write_text(code)
+    proc = subprocess.run([sys.executable, str(script), str(folder), *args], env=env,
+                          cwd=package_root, capture_output=True, text=True, check=False)
     if proc.returncode:
         raise SystemExit(f"the report of {package_root} failed:\n{proc.stderr[-3000:]}")
     r = json.loads(proc.stdout.strip().splitlines()[-1])
     if not Path(r["package"]).is_relative_to(package_root):
         raise SystemExit(f"measured {r['package']}, not the package in {package_root}")
+    return r
+
+
+def run_once(package_root: Path, folder: Path) -> dict:
+    """One fresh process writing the report of ``folder`` with the package at ``package_root``
+    (CHILD): CPU seconds per part."""
+    r = _child(CHILD, package_root, folder)
     figs = r["figures"]
     return {
         "import ecosumo.report": r["import_report_s"],
@@ -129,6 +167,8 @@ def main() -> None:
     parser.add_argument("folder", type=Path, help="a finished results folder")
     parser.add_argument("--before", metavar="REV", help="git revision to compare with")
     parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--pool", type=int, default=2, metavar="N",
+                        help="also write it on a study's pool of N workers (0: not)")
     args = parser.parse_args()
     if not (args.folder / "manifest.json").exists():
         raise SystemExit(f"{args.folder} is not a results folder (no manifest.json): run "
@@ -146,6 +186,9 @@ def main() -> None:
         for i in range(args.repeats):  # alternating, so that both versions see the same load
             for label, root in versions.items():
                 runs[label].append(run_once(root, copies[label]))
+                if args.pool:
+                    runs[label][-1][f"report on a study's pool of {args.pool} (tree CPU)"] = (
+                        run_pool(root, copies[label], args.pool))
                 print(f"run {i + 1}/{args.repeats}, {label}: "
                       f"{runs[label][-1]['report, total (warm_up + write_report)']:.2f} CPU s",
                       file=sys.stderr)
