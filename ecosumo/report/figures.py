@@ -57,14 +57,24 @@ def png_bytes(fig: Figure) -> bytes:
     ``Figure.savefig`` draws a figure with a layout engine twice (a pass without output to lay
     it out, then the real one); one ``canvas.draw()`` lays out and renders in the same pass, and
     its buffer is the same image, pixel for pixel (checked on every figure of a paper.toml
-    report), for about 17 % less time. The pixels are encoded by :func:`encode_png`.
+    report), for about 17 % less time. Text is drawn with :data:`TEXT_HINTING`; the pixels are
+    encoded by :func:`encode_png`.
     """
+    import matplotlib  # matplotlib: only to draw
     from matplotlib.backends.backend_agg import FigureCanvasAgg  # matplotlib: only to draw
 
     fig.set_dpi(DPI)
     canvas = FigureCanvasAgg(fig)
-    canvas.draw()
+    with matplotlib.rc_context({"text.hinting": TEXT_HINTING}):
+        canvas.draw()
     return encode_png(np.asarray(canvas.buffer_rgba()))
+
+
+#: FreeType hinting of the figures' text: none. Unhinted glyphs are drawn about 11 % faster
+#: (build, draw and PNG of a paper.toml report's 16 figures, interleaved runs, issue 22); they
+#: look the same at 110 dpi, their outlines a little softer, a line of text up to a few pixels
+#: wider or narrower (matplotlib's default, FreeType's own hinting, snaps outlines to pixels).
+TEXT_HINTING = "no_hinting"
 
 
 #: zlib level of the PNGs: 3 of 9 encodes a paper.toml report's 16 figures in 0.6 of the time
