@@ -2,6 +2,7 @@
 
 import base64
 import dataclasses
+import io
 import json
 import math
 import re
@@ -461,6 +462,34 @@ def test_a_figure_is_replaced_whole(tmp_path):
     assert int.from_bytes(now[16:20], "big") == 6 * F.DPI
     assert held.endswith(b"IEND\xaeB`\x82") and now.endswith(b"IEND\xaeB`\x82")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["fig.png"]
+
+
+def test_a_png_decodes_to_the_pixels_drawn():
+    # encode_png writes the PNG itself (Up filter, zlib; issue 22): Pillow, an independent
+    # decoder, must read back every pixel, the channels and the resolution, for a figure (opaque:
+    # RGB), the same with transparency (RGBA) and random pixels (the filter's differences wrap
+    # around modulo 256 everywhere).
+    from PIL import Image
+
+    fig = F.new_figure(figsize=(3, 2))
+    ax = fig.subplots()
+    ax.plot([0, 1], [0, 1])
+    ax.set_title("a title")
+    fig.canvas.draw()
+    drawn = np.asarray(fig.canvas.buffer_rgba()).copy()
+    see_through = drawn.copy()
+    see_through[:10, :20, 3] = 128
+    noise = np.random.default_rng(22).integers(0, 256, (7, 5, 4), dtype=np.uint8)
+    for rgba, mode in ((drawn, "RGB"), (see_through, "RGBA"), (noise, "RGBA")):
+        png = F.encode_png(rgba)
+        assert png[:8] == PNG_MAGIC
+        with Image.open(io.BytesIO(png)) as image:
+            image.load()  # checks every chunk's CRC and the zlib stream
+            assert image.mode == mode and image.size == (rgba.shape[1], rgba.shape[0])
+            np.testing.assert_array_equal(np.asarray(image), rgba[..., :3] if mode == "RGB"
+                                          else rgba)
+            # pHYs holds whole pixels per metre: 4331 for 110 dpi is 110.007 dpi
+            assert image.info["dpi"] == pytest.approx((F.DPI, F.DPI), abs=0.01)
 
 
 def test_one_interval_formatter_for_every_table():

@@ -13,9 +13,10 @@ energy in kWh: a panel's ``unit``, :func:`said`).
 
 from __future__ import annotations
 
-import io
 import math
 import os
+import struct
+import zlib
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
@@ -77,26 +78,41 @@ def png_bytes(fig: Figure) -> bytes:
 TEXT_HINTING = "no_hinting"
 
 
-#: zlib level of the PNGs: 3 of 9 encodes a paper.toml report's 16 figures in 0.6 of the time
-#: of the default 6, the files 4 % larger (measured for issue 22: benchmarks/bench_report.py).
+#: zlib level of the PNGs: 3 of 9 compresses a paper.toml report's 16 figures in 0.4 of the
+#: time of level 6, the files 7 % larger (measured for issue 22: benchmarks/bench_report.py).
 PNG_COMPRESS_LEVEL = 3
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+M_PER_INCH = 0.0254
 
 
 def encode_png(rgba: np.ndarray) -> bytes:
     """An Agg buffer (rows x columns x RGBA, uint8) as PNG bytes, at :data:`DPI`.
 
-    An opaque image (every figure on its white background) is written as RGB: the same pixels
-    in three quarters of the data, so it encodes faster and is smaller; one with any
-    transparency keeps its alpha channel. Pillow (matplotlib's own PNG writer, a dependency
-    of matplotlib) encodes it.
+    An opaque image (every figure on its white background) is written as 8-bit RGB: the same
+    pixels in three quarters of the data; one with any transparency keeps its alpha channel
+    (RGBA). Every row is filtered with the PNG "Up" filter (each byte minus the one above it,
+    modulo 256: one numpy subtraction) and the whole compressed by zlib at
+    :data:`PNG_COMPRESS_LEVEL`; the pHYs chunk says the resolution. Pillow, which imsave used,
+    tries the five filters on every row and keeps the best: 0.32 of its 0.41 CPU-s for the 16
+    figures of a paper.toml report went to that choice, against 0.19 s for the whole of this
+    at 1 % larger files (issue 22). tests/test_report.py decodes the result with Pillow.
     """
-    from PIL import Image  # Pillow, matplotlib's dependency: only to draw
-
     opaque = bool((rgba[..., 3] == 255).all())
-    image = Image.fromarray(np.ascontiguousarray(rgba[..., :3] if opaque else rgba))
-    buffer = io.BytesIO()
-    image.save(buffer, format="png", dpi=(DPI, DPI), compress_level=PNG_COMPRESS_LEVEL)
-    return buffer.getvalue()
+    pixels = np.ascontiguousarray(rgba[..., :3] if opaque else rgba, dtype=np.uint8)
+    height, width, channels = pixels.shape
+    rows = pixels.reshape(height, width * channels)
+    filtered = np.empty((height, rows.shape[1] + 1), np.uint8)
+    filtered[:, 0] = 2  # filter type 2, Up; the first row's "above" is zeros
+    filtered[0, 1:] = rows[0]
+    np.subtract(rows[1:], rows[:-1], out=filtered[1:, 1:])  # uint8: modulo 256, as PNG wants
+    per_m = round(DPI / M_PER_INCH)
+    chunks = ((b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2 if opaque else 6, 0, 0, 0)),
+              (b"pHYs", struct.pack(">IIB", per_m, per_m, 1)),  # 1: pixels per metre
+              (b"IDAT", zlib.compress(filtered.tobytes(), PNG_COMPRESS_LEVEL)),
+              (b"IEND", b""))
+    return PNG_SIGNATURE + b"".join(struct.pack(">I", len(data)) + kind + data
+                                    + struct.pack(">I", zlib.crc32(kind + data))
+                                    for kind, data in chunks)
 
 
 def save_png(fig: Figure, path: str | os.PathLike) -> None:
