@@ -85,7 +85,8 @@ t0 = clock()
 html.write_report(Path(sys.argv[1]), workers=1)
 total = clock() - t0
 import ecosumo
-print(json.dumps({"package": ecosumo.__file__, "import_report_s": t_import, "warm_up_s": t_warm, "figures": per,
+print(json.dumps({"package": ecosumo.__file__, "import_report_s": t_import,
+                  "warm_up_s": t_warm, "figures": per,
                   "traces_s": spent["traces"], "write_report_s": total}))
 """
 

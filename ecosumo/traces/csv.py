@@ -251,7 +251,7 @@ def _is_number(cell: str) -> bool:
 
 
 def read_columns(path: Path, required: tuple[str, ...], optional: tuple[str, ...] = (), *,
-                 text: tuple[str, ...] = ()) -> tuple[dict[str, np.ndarray], list[int]]:
+                 text: tuple[str, ...] = ()) -> tuple[dict[str, np.ndarray | list[str]], list[int]]:
     """Numeric columns of a CSV file by name, with the file line of each row.
 
     ``text`` names columns returned as their cells (stripped strings, a list) instead, when the
