@@ -149,12 +149,48 @@ def advance(a, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, free_g
         # The arrival bound's speed map is monotone only for moderate a*dt/iters.
         if not a[i] * dt / iters * 4.0 / lane_max < 0.5:
             always_exact = True
+    # Per-block copies of the drivers' constants and state: indexed by the block's own j, the
+    # loops read them contiguously (indexing the [N] arrays by i0 + j made numba's wraparound
+    # check turn every load into a gather).
+    b_a = np.empty(DRIVER_BLOCK)
+    b_tau = np.empty(DRIVER_BLOCK)
+    b_s0 = np.empty(DRIVER_BLOCK)
+    b_tsab = np.empty(DRIVER_BLOCK)
+    b_guard = np.empty(DRIVER_BLOCK)
+    b_comf = np.empty(DRIVER_BLOCK)
+    b_emer = np.empty(DRIVER_BLOCK)
+    b_v = np.empty(DRIVER_BLOCK)
+    b_x = np.empty(DRIVER_BLOCK)
+    b_lim = np.empty(DRIVER_BLOCK)
+    b_mgap = np.empty(DRIVER_BLOCK)
+    b_col = np.zeros(DRIVER_BLOCK, dtype=np.int64)
+    b_brk = np.zeros(DRIVER_BLOCK, dtype=np.int64)
+    b_hit = np.zeros(DRIVER_BLOCK, dtype=np.bool_)
+    b_was = np.zeros(DRIVER_BLOCK, dtype=np.bool_)
     new = np.empty(DRIVER_BLOCK)
     gap = np.empty(DRIVER_BLOCK)
     uncertain = np.zeros(DRIVER_BLOCK, dtype=np.bool_)
     free_check = np.zeros(DRIVER_BLOCK, dtype=np.bool_)
     for i0 in range(0, n, DRIVER_BLOCK):
         m = min(DRIVER_BLOCK, n - i0)
+        for j in range(m):
+            i = i0 + j
+            b_a[j] = a[i]
+            b_tau[j] = tau[i]
+            b_s0[j] = min_gap[i]
+            b_tsab[j] = two_sqrt_ab[i]
+            b_guard[j] = free_gap_guard[i]
+            b_comf[j] = comfort_decel[i]
+            b_emer[j] = emergency_decel[i]
+            b_v[j] = speed[i]
+            b_x[j] = pos[i]
+            b_hit[j] = colliding[i]
+            b_col[j] = collisions[i]
+            if derive:
+                b_lim[j] = limit[i]
+                b_mgap[j] = min_bumper_gap[i]
+                b_brk[j] = brakings[i]
+                b_was[j] = was_braking[i]
         for k in range(k_begin, k_end):
             vl = leader_speed[k - 1]
             back = leader_back[k - 1]
@@ -162,22 +198,20 @@ def advance(a, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, free_g
             free_may_bind = always_exact or vl > lane_max
             # planMove, follower term (MSCFModel_IDM::_v), vectorised over the block.
             for j in range(m):
-                i = i0 + j
-                g = (back - pos[i] - min_gap[i]) + min_gap[i]
-                new[j] = speed[i]
+                g = (back - b_x[j] - b_s0[j]) + b_s0[j]
+                new[j] = b_v[j]
                 gap[j] = g
                 uncertain[j] = always_exact
-                free_check[j] = free_may_bind | (g > free_gap_guard[i]) | (speed[i] > lane_max)
+                free_check[j] = free_may_bind | (g > b_guard[j]) | (b_v[j] > lane_max)
             for _ in range(iters):
                 for j in range(m):
-                    i = i0 + j
                     nw = new[j]
-                    s = nw * tau[i] + nw * (nw - vl) / two_sqrt_ab[i]
-                    s = (s if s > 0.0 else 0.0) + min_gap[i]
+                    s = nw * b_tau[j] + nw * (nw - vl) / b_tsab[j]
+                    s = (s if s > 0.0 else 0.0) + b_s0[j]
                     g = gap[j]
                     g = g if g > NUMERICAL_EPS else NUMERICAL_EPS
                     p4, unsure = pow_int_products(nw / desired, 4.0)
-                    acc = a[i] * (1.0 - p4 - (s * s) / (g * g))
+                    acc = b_a[j] * (1.0 - p4 - (s * s) / (g * g))
                     if pow2_iters:
                         nw = nw + acc * dt * inv_iters
                     else:
@@ -192,28 +226,25 @@ def advance(a, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, free_g
                     uncertain[j] = uncertain[j] | unsure
             for j in range(m):
                 if uncertain[j] or free_check[j]:
-                    i = i0 + j
-                    v = speed[i]
+                    v = b_v[j]
                     if uncertain[j]:
-                        new[j] = idm_speed(back - pos[i] - min_gap[i], v, vl, lane_max, a[i],
-                                           tau[i], min_gap[i], two_sqrt_ab[i], delta, dt, iters,
-                                           True)
+                        new[j] = idm_speed(back - b_x[j] - b_s0[j], v, vl, lane_max, b_a[j],
+                                           b_tau[j], b_s0[j], b_tsab[j], delta, dt, iters, True)
                     if free_check[j]:
-                        dist = lane_end - pos[i] - lane_max * dt
-                        v_free = arrival_free_speed(v, dist, lane_max, a[i], tau[i],
-                                                    two_sqrt_ab[i], delta, dt, iters)
+                        dist = lane_end - b_x[j] - lane_max * dt
+                        v_free = arrival_free_speed(v, dist, lane_max, b_a[j], b_tau[j],
+                                                    b_tsab[j], delta, dt, iters)
                         new[j] = min(new[j], v_free)
             # finalizeSpeed, executeMove, collision check.
             for j in range(m):
-                i = i0 + j
-                v = speed[i]
-                max_next = v + a[i] * dt
+                v = b_v[j]
+                max_next = v + b_a[j] * dt
                 max_next = max_next if max_next < max_speed else max_speed
                 v_pos = max_next if max_next < lane_max else lane_max
                 v_pos = v_pos if v_pos < new[j] else new[j]
-                v_min_em = v - emergency_decel[i] * dt
+                v_min_em = v - b_emer[j] * dt
                 v_min_em = v_min_em if v_min_em > 0.0 else 0.0
-                v_min_comf = v - comfort_decel[i] * dt
+                v_min_comf = v - b_comf[j] * dt
                 v_min_comf = v_min_comf if v_min_comf > 0.0 else 0.0
                 lo = v_pos if v_pos > v_min_em else v_min_em
                 v_min = v_min_comf if v_min_comf < lo else lo
@@ -222,26 +253,35 @@ def advance(a, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, free_g
                 v_max = v_max if v_max < v_pos else v_pos
                 v_next = v_max if v_max > v_min else v_min
                 v_next = 0.0 if abs(v_next) < eps_speed else v_next
-                x = pos[i] + v_next * dt
-                speed[i] = v_next
-                pos[i] = x
+                x = b_x[j] + v_next * dt
+                b_v[j] = v_next
+                b_x[j] = x
                 hit = back_now - x < -NUMERICAL_EPS
-                collisions[i] += hit & ~colliding[i]
-                colliding[i] = hit
+                b_col[j] += hit & ~b_hit[j]
+                b_hit[j] = hit
                 if derive:  # derive_chunk's operations on the values it would read back
                     acc = (v_next - v) / derive_dt
                     g = leader_gap_pos[k] - (x - pos_offset)
-                    lo = min_bumper_gap[i]
-                    min_bumper_gap[i] = g if g < lo else lo
-                    now = acc <= limit[i]
-                    brakings[i] += now & ~was_braking[i]
-                    was_braking[i] = now
+                    lo = b_mgap[j]
+                    b_mgap[j] = g if g < lo else lo
+                    now = acc <= b_lim[j]
+                    b_brk[j] += now & ~b_was[j]
+                    b_was[j] = now
             if keep:
                 c = k - k_begin + col0
                 for j in range(m):
-                    i = i0 + j
-                    out_speed[i, c] = speed[i]
-                    out_pos[i, c] = pos[i] - pos_offset
+                    out_speed[i0 + j, c] = b_v[j]
+                    out_pos[i0 + j, c] = b_x[j] - pos_offset
+        for j in range(m):
+            i = i0 + j
+            speed[i] = b_v[j]
+            pos[i] = b_x[j]
+            colliding[i] = b_hit[j]
+            collisions[i] = b_col[j]
+            if derive:
+                min_bumper_gap[i] = b_mgap[j]
+                brakings[i] = b_brk[j]
+                was_braking[i] = b_was[j]
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
