@@ -36,6 +36,7 @@ from typing import Protocol
 
 import numpy as np
 
+from ._fuel_kernel import battery_row_sums, kernel_inputs, power_constants
 from .power import tractive_power_kw
 
 #: Seconds per hour: kW s -> kWh.
@@ -217,10 +218,17 @@ def trip_energy_kwh(
 
     accel2, grade2, elev2 = _rows(accel_m_s2), _rows(grade), _rows(elevation_m)
     inside = None if mask is None else _rows(mask, bool)
-    block = max(1, _BLOCK_ELEMENTS // max(steps, 1))
-    buffer = np.empty((min(block, rows), steps), dtype=np.float64)
     total = np.empty(rows, dtype=np.float64)
-    for start in range(0, rows, block):
+    fused = None if mask is not None or one_d else kernel_inputs(speed2, accel_m_s2, grade,
+                                                                  elevation_m)
+    if fused is not None:  # one compiled pass per row, the same bits as the blocks below
+        e = vehicle.electric
+        battery_row_sums(*fused, *power_constants(vehicle, 1.0), e.max_regen_power_kw,
+                         e.regen_efficiency, 1.0 / e.drive_efficiency, e.min_regen_speed_m_s,
+                         e.aux_power_kw, total)
+    block = max(1, _BLOCK_ELEMENTS // max(steps, 1))
+    buffer = np.empty((min(block, rows) if fused is None else 0, steps), dtype=np.float64)
+    for start in range(0, rows if fused is None else 0, block):
         rs = slice(start, min(start + block, rows))
         out = buffer[: rs.stop - start]
         wheel_power_kw(speed2[rs], accel2[rs], vehicle=vehicle, grade=grade2[rs],

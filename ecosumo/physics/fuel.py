@@ -22,6 +22,7 @@ from typing import Protocol
 
 import numpy as np
 
+from ._fuel_kernel import fuel_row_sums, kernel_inputs, power_constants
 from .power import tractive_power_kw
 
 #: Exact conversion: litres per US gallon.
@@ -203,11 +204,16 @@ def trip_fuel_l(
             mask_arr = mask_arr[None, :]
         outside = np.broadcast_to(~mask_arr, (rows, steps))
         counts = steps - outside.sum(axis=1, dtype=np.float64)
-    block = max(1, _BLOCK_ELEMENTS // max(steps, 1))
-    buffer = np.empty((min(block, rows), steps), dtype=np.float64)
     sum_p = np.empty(rows, dtype=np.float64)
     sum_p2 = np.empty(rows, dtype=np.float64)
-    for start in range(0, rows, block):
+    fused = None if mask is not None or one_d else kernel_inputs(speed2, accel_m_s2, grade,
+                                                                  elevation_m)
+    if fused is not None:  # one compiled pass per row, the same bits as the blocks below
+        fuel_row_sums(*fused, *power_constants(vehicle, vehicle.driveline_efficiency), sum_p,
+                      sum_p2)
+    block = max(1, _BLOCK_ELEMENTS // max(steps, 1))
+    buffer = np.empty((min(block, rows) if fused is None else 0, steps), dtype=np.float64)
+    for start in range(0, rows if fused is None else 0, block):
         stop = min(start + block, rows)
         out = buffer[: stop - start]
 
