@@ -8,7 +8,8 @@ import numpy as np
 from ecosumo.study.collect import collect
 from ecosumo.study.simulate import plan_batches
 from ecosumo.study.batch import run_batch
-from ecosumo.study.reduction import (ENV_FRAC_BITS, N_SAMPLES, envelope_mean_std,
+from ecosumo.study._reduction_kernel import envelope_columns, trip_scan
+from ecosumo.study.reduction import (ENV_FRAC_BITS, ENV_MAX, N_SAMPLES, envelope_mean_std,
                                      fixed_point_sum, fixed_point_value)
 from ecosumo.study.scenario import load_scenario
 
@@ -72,3 +73,51 @@ def test_envelopes_are_bit_identical_for_any_batch_size(tmp_path):
         # the mean lies inside [min, max] at every step and is not all zero (a real run)
         assert np.all(a["v_min"] <= a["v_mean"]) and np.all(a["v_mean"] <= a["v_max"])
         assert a["v_mean"].max() > 10.0
+
+
+def _numpy_trip_scan(v, x, prev_pos, first, at_rest, threshold):
+    """TripReducer's trip-end scan as numpy array operations (the reference of the kernel)."""
+    if at_rest:  # row j moved since row j-1
+        in_trip = np.concatenate([prev_pos[:, None], x], axis=1)
+        in_trip = in_trip[:, 1:] != in_trip[:, :-1]
+    else:  # row j is driven at the threshold speed or faster
+        in_trip = v >= threshold
+    if first:
+        in_trip[:, 0] = False  # row 0 is the insertion, no step
+    last_col = in_trip.shape[1] - 1 - np.argmax(in_trip[:, ::-1], axis=1)
+    return in_trip.any(axis=1), last_col, v.max(axis=1)
+
+
+def test_compiled_chunk_scan_and_envelope_are_the_numpy_bits():
+    """_reduction_kernel against the numpy operations it replaced: the same bits (signed
+    zeros compared as bits too), the trip end of each rule and the limbs of fixed_point_sum."""
+    rng = np.random.default_rng(11)
+    for n, t in [(1, 1), (3, 1), (7, 5), (40, 262), (300, 17)]:
+        v = rng.choice([0.0, -0.0, 0.05, 0.1, 1e-9, 40.0], size=(n, t)) * rng.random((n, t))
+        v[rng.random((n, t)) < 0.3] = 0.1  # exactly at the threshold
+        x = np.cumsum(v, axis=1) + rng.choice([0.0, 1.0], size=(n, 1))
+        prev = x[:, 0] - rng.choice([0.0, 0.5], size=n)
+        for first in (True, False):
+            for at_rest in (True, False):
+                found = np.empty(n, dtype=bool)
+                last = np.empty(n, dtype=np.int64)
+                top = np.empty(n)
+                trip_scan(v, x, prev, first, at_rest, 0.1, found, last, top)
+                ref = _numpy_trip_scan(v, x, prev, first, at_rest, 0.1)
+                assert np.array_equal(found, ref[0])
+                assert np.array_equal(last, ref[1])
+                assert np.array_equal(top.view(np.int64), ref[2].view(np.int64))
+        k, col0 = t + 3, 2
+        v_min, v_max = np.full(k, 7.0), np.full(k, 7.0)
+        v_sum, v_sq = np.zeros((3, k), dtype=np.int64), np.zeros((3, k), dtype=np.int64)
+        assert envelope_columns(v, 2.0 ** (ENV_FRAC_BITS - 64), ENV_MAX, col0, v_min, v_max,
+                                v_sum, v_sq)
+        cols = slice(col0, col0 + t)
+        assert np.array_equal(v_min[cols].view(np.int64), v.min(axis=0).view(np.int64))
+        assert np.array_equal(v_max[cols].view(np.int64), v.max(axis=0).view(np.int64))
+        assert np.array_equal(v_sum[:, cols], fixed_point_sum(v))
+        assert np.array_equal(v_sq[:, cols], fixed_point_sum(v * v))
+    bad = np.array([[1.0, np.nan], [2.0, 3.0]])
+    assert not envelope_columns(bad, 2.0 ** (ENV_FRAC_BITS - 64), ENV_MAX, 0, np.empty(2),
+                                np.empty(2), np.zeros((3, 2), dtype=np.int64),
+                                np.zeros((3, 2), dtype=np.int64))

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ecosumo.engines.base import Chunk
+from ecosumo.study._reduction_kernel import envelope_columns, trip_scan
 from ecosumo.study.consumption import of_vehicle
 from ecosumo.traces.trace import Trace
 
@@ -37,6 +38,10 @@ _LIMB_BITS, _LIMBS = 32, 3
 ENV_MAX = 2.0 ** (_LIMB_BITS * _LIMBS - ENV_FRAC_BITS)
 #: Trip-end rules: ``below_speed`` (the default) and ``at_rest`` (the earlier rule).
 TRIP_END_RULES = ("below_speed", "at_rest")
+#: Drivers whose limbs fixed_point_sum adds exactly (integers below 2**32 each, sums < 2**53).
+_MAX_EXACT_ROWS = 2**21
+#: Units of the top limb per unit of speed (fixed_point_sum's first scaling).
+_ENV_SCALE = 2.0 ** (ENV_FRAC_BITS - _LIMB_BITS * (_LIMBS - 1))
 
 
 @dataclass(frozen=True)
@@ -133,21 +138,17 @@ class TripReducer:
         if chunk.start == 0:
             self.first_pos[:] = x[:, 0]
             self.end_pos[:] = x[:, 0]
-            prev = x[:, :1]
-        else:
-            prev = self._prev_pos[:, None]
-        if self.window.rule == "at_rest":  # row j of the chunk moved since row j-1
-            in_trip = np.concatenate([prev, x], axis=1)
-            in_trip = in_trip[:, 1:] != in_trip[:, :-1]
-        else:  # row j is driven at the threshold speed or faster
-            in_trip = v >= self.window.speed_m_s
-        if chunk.start == 0:
-            in_trip[:, 0] = False  # row 0 is the insertion, no step
-        found = in_trip.any(axis=1)
-        last_col = in_trip.shape[1] - 1 - np.argmax(in_trip[:, ::-1], axis=1)
+            self._prev_pos = x[:, 0].copy()
+        # the trip rows (in a first chunk row 0, the insertion, is none): at_rest, row j moved
+        # since row j-1; below_speed, row j is driven at the threshold speed or faster
+        found = np.empty(self.n, dtype=bool)
+        last_col = np.empty(self.n, dtype=np.int64)
+        row_max = np.empty(self.n)
+        trip_scan(v, x, self._prev_pos, chunk.start == 0, self.window.rule == "at_rest",
+                  self.window.speed_m_s, found, last_col, row_max)
         self.end_row = np.where(found, chunk.start + last_col, self.end_row)
         self.end_pos = np.where(found, x[np.arange(self.n), last_col], self.end_pos)
-        np.maximum(self.max_speed, v.max(axis=1), out=self.max_speed)
+        np.maximum(self.max_speed, row_max, out=self.max_speed)
         self._prev_pos = x[:, -1].copy()
         self.final_pos[:] = x[:, -1]
         self.final_speed[:] = v[:, -1]
@@ -160,8 +161,11 @@ class TripReducer:
             self.kept_speed[:, sl] = v[self.keep]
             self.kept_pos[:, sl] = x[self.keep]
         if self.envelope:
-            self.v_min[sl], self.v_max[sl] = v.min(axis=0), v.max(axis=0)
-            self.v_sum[:, sl], self.v_sq[:, sl] = fixed_point_sum(v), fixed_point_sum(v * v)
+            # fixed_point_sum's limbs and v.min/max(axis=0) in one pass over the chunk
+            if self.n > _MAX_EXACT_ROWS or not envelope_columns(
+                    v, _ENV_SCALE, ENV_MAX, chunk.start, self.v_min, self.v_max, self.v_sum,
+                    self.v_sq):
+                fixed_point_sum(v), fixed_point_sum(v * v)  # raises its ValueError
             self.sample_speed[:, sl], self.sample_pos[:, sl] = v[self.sample], x[self.sample]
             self.leader_speed[sl] = chunk.leader_speed_m_s
             self.leader_pos[sl] = chunk.leader_position_m
@@ -271,9 +275,9 @@ def fixed_point_sum(x: np.ndarray) -> np.ndarray:
     t = np.asarray(x, dtype=float)
     if not np.all(np.abs(t) < ENV_MAX):  # also NaN
         raise ValueError(f"envelope values must be finite and below {ENV_MAX:g} in magnitude")
-    if t.shape[0] > 2**21:
+    if t.shape[0] > _MAX_EXACT_ROWS:
         raise ValueError("fixed_point_sum adds at most 2**21 values per column exactly")
-    t = t * 2.0 ** (ENV_FRAC_BITS - _LIMB_BITS * (_LIMBS - 1))  # units of the top limb
+    t = t * _ENV_SCALE  # units of the top limb
     out = np.empty((_LIMBS,) + t.shape[1:], dtype=np.int64)
     for j in range(_LIMBS):
         limb = np.floor(t)
