@@ -80,6 +80,28 @@ def arrival_free_speed(speed, dist_to_arrival, lane_max, a, tau, two_sqrt_ab, de
     return max(NUMERICAL_EPS, v)
 
 
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def finalize_speed(v, v_follow, a, emergency_decel, comfort_decel, max_speed, lane_max, dt,
+                   eps_speed):
+    """SUMO's ``MSCFModel::finalizeSpeed`` and executeMove's speed clamp: the next speed from
+    the current ``v`` and the follower term ``v_follow``, branch-free (selects only)."""
+    max_next = v + a * dt
+    max_next = max_next if max_next < max_speed else max_speed
+    v_pos = max_next if max_next < lane_max else lane_max
+    v_pos = v_pos if v_pos < v_follow else v_follow
+    v_min_em = v - emergency_decel * dt
+    v_min_em = v_min_em if v_min_em > 0.0 else 0.0
+    v_min_comf = v - comfort_decel * dt
+    v_min_comf = v_min_comf if v_min_comf > 0.0 else 0.0
+    lo = v_pos if v_pos > v_min_em else v_min_em
+    v_min = v_min_comf if v_min_comf < lo else lo
+    v_max = v + (lane_max - v) / dt * dt
+    v_max = v_max if v_max < max_next else max_next
+    v_max = v_max if v_max < v_pos else v_pos
+    v_next = v_max if v_max > v_min else v_min
+    return 0.0 if abs(v_next) < eps_speed else v_next
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def leader_lane_motion(schedule_m_s, depart_pos_m, dt):
     """The leader's speed and lane position per row as SUMO moves it (speedMode 0, Euler)."""
@@ -149,9 +171,10 @@ def advance(a, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, free_g
         # The arrival bound's speed map is monotone only for moderate a*dt/iters.
         if not a[i] * dt / iters * 4.0 / lane_max < 0.5:
             always_exact = True
-    # Per-block copies of the drivers' constants and state: indexed by the block's own j, the
+    # Per-block copies of the drivers' constants and state, indexed by the block's own j: the
     # loops read them contiguously (indexing the [N] arrays by i0 + j made numba's wraparound
-    # check turn every load into a gather).
+    # check turn every load into a gather). Flags are int64 0/1, as wide as the doubles, so
+    # the loops that mix them vectorise.
     b_a = np.empty(DRIVER_BLOCK)
     b_tau = np.empty(DRIVER_BLOCK)
     b_s0 = np.empty(DRIVER_BLOCK)
@@ -165,12 +188,13 @@ def advance(a, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, free_g
     b_mgap = np.empty(DRIVER_BLOCK)
     b_col = np.zeros(DRIVER_BLOCK, dtype=np.int64)
     b_brk = np.zeros(DRIVER_BLOCK, dtype=np.int64)
-    b_hit = np.zeros(DRIVER_BLOCK, dtype=np.bool_)
-    b_was = np.zeros(DRIVER_BLOCK, dtype=np.bool_)
+    b_hit = np.zeros(DRIVER_BLOCK, dtype=np.int64)
+    b_was = np.zeros(DRIVER_BLOCK, dtype=np.int64)
     new = np.empty(DRIVER_BLOCK)
     gap = np.empty(DRIVER_BLOCK)
-    uncertain = np.zeros(DRIVER_BLOCK, dtype=np.bool_)
-    free_check = np.zeros(DRIVER_BLOCK, dtype=np.bool_)
+    uncertain = np.zeros(DRIVER_BLOCK, dtype=np.int64)
+    free_check = np.zeros(DRIVER_BLOCK, dtype=np.int64)
+    exact = np.int64(always_exact)
     for i0 in range(0, n, DRIVER_BLOCK):
         m = min(DRIVER_BLOCK, n - i0)
         for j in range(m):
@@ -195,14 +219,17 @@ def advance(a, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, free_g
             vl = leader_speed[k - 1]
             back = leader_back[k - 1]
             back_now = leader_back[k]
-            free_may_bind = always_exact or vl > lane_max
+            free_may_bind = np.int64(always_exact or vl > lane_max)
             # planMove, follower term (MSCFModel_IDM::_v), vectorised over the block.
+            flagged = 0
             for j in range(m):
                 g = (back - b_x[j] - b_s0[j]) + b_s0[j]
                 new[j] = b_v[j]
                 gap[j] = g
-                uncertain[j] = always_exact
-                free_check[j] = free_may_bind | (g > b_guard[j]) | (b_v[j] > lane_max)
+                uncertain[j] = exact
+                f = free_may_bind | np.int64(g > b_guard[j]) | np.int64(b_v[j] > lane_max)
+                free_check[j] = f
+                flagged += f
             for _ in range(iters):
                 for j in range(m):
                     nw = new[j]
@@ -223,50 +250,53 @@ def advance(a, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, free_g
                         shrink = (nw - vl) * dt / iters
                     gap[j] = g - (shrink if shrink > 0.0 else 0.0)
                     new[j] = nw
-                    uncertain[j] = uncertain[j] | unsure
-            for j in range(m):
-                if uncertain[j] or free_check[j]:
+                    u = np.int64(unsure)
+                    uncertain[j] = uncertain[j] | u
+                    flagged += u
+            if flagged + exact > 0:  # the few drivers the vectorised sweep cannot decide
+                for j in range(m):
+                    if uncertain[j] | free_check[j]:
+                        v = b_v[j]
+                        if uncertain[j]:
+                            new[j] = idm_speed(back - b_x[j] - b_s0[j], v, vl, lane_max,
+                                               b_a[j], b_tau[j], b_s0[j], b_tsab[j], delta, dt,
+                                               iters, True)
+                        if free_check[j]:
+                            dist = lane_end - b_x[j] - lane_max * dt
+                            v_free = arrival_free_speed(v, dist, lane_max, b_a[j], b_tau[j],
+                                                        b_tsab[j], delta, dt, iters)
+                            new[j] = min(new[j], v_free)
+            # finalizeSpeed, executeMove, collision check; with derive also derive_chunk's
+            # operations on the values it would read back (two loops: no branch inside).
+            if derive:
+                for j in range(m):
                     v = b_v[j]
-                    if uncertain[j]:
-                        new[j] = idm_speed(back - b_x[j] - b_s0[j], v, vl, lane_max, b_a[j],
-                                           b_tau[j], b_s0[j], b_tsab[j], delta, dt, iters, True)
-                    if free_check[j]:
-                        dist = lane_end - b_x[j] - lane_max * dt
-                        v_free = arrival_free_speed(v, dist, lane_max, b_a[j], b_tau[j],
-                                                    b_tsab[j], delta, dt, iters)
-                        new[j] = min(new[j], v_free)
-            # finalizeSpeed, executeMove, collision check.
-            for j in range(m):
-                v = b_v[j]
-                max_next = v + b_a[j] * dt
-                max_next = max_next if max_next < max_speed else max_speed
-                v_pos = max_next if max_next < lane_max else lane_max
-                v_pos = v_pos if v_pos < new[j] else new[j]
-                v_min_em = v - b_emer[j] * dt
-                v_min_em = v_min_em if v_min_em > 0.0 else 0.0
-                v_min_comf = v - b_comf[j] * dt
-                v_min_comf = v_min_comf if v_min_comf > 0.0 else 0.0
-                lo = v_pos if v_pos > v_min_em else v_min_em
-                v_min = v_min_comf if v_min_comf < lo else lo
-                v_max = v + (lane_max - v) / dt * dt
-                v_max = v_max if v_max < max_next else max_next
-                v_max = v_max if v_max < v_pos else v_pos
-                v_next = v_max if v_max > v_min else v_min
-                v_next = 0.0 if abs(v_next) < eps_speed else v_next
-                x = b_x[j] + v_next * dt
-                b_v[j] = v_next
-                b_x[j] = x
-                hit = back_now - x < -NUMERICAL_EPS
-                b_col[j] += hit & ~b_hit[j]
-                b_hit[j] = hit
-                if derive:  # derive_chunk's operations on the values it would read back
+                    v_next = finalize_speed(v, new[j], b_a[j], b_emer[j], b_comf[j],
+                                            max_speed, lane_max, dt, eps_speed)
+                    x = b_x[j] + v_next * dt
+                    b_v[j] = v_next
+                    b_x[j] = x
+                    hit = np.int64(back_now - x < -NUMERICAL_EPS)
+                    b_col[j] += hit & (b_hit[j] ^ 1)
+                    b_hit[j] = hit
                     acc = (v_next - v) / derive_dt
                     g = leader_gap_pos[k] - (x - pos_offset)
                     lo = b_mgap[j]
                     b_mgap[j] = g if g < lo else lo
-                    now = acc <= b_lim[j]
-                    b_brk[j] += now & ~b_was[j]
+                    now = np.int64(acc <= b_lim[j])
+                    b_brk[j] += now & (b_was[j] ^ 1)
                     b_was[j] = now
+            else:
+                for j in range(m):
+                    v = b_v[j]
+                    v_next = finalize_speed(v, new[j], b_a[j], b_emer[j], b_comf[j],
+                                            max_speed, lane_max, dt, eps_speed)
+                    x = b_x[j] + v_next * dt
+                    b_v[j] = v_next
+                    b_x[j] = x
+                    hit = np.int64(back_now - x < -NUMERICAL_EPS)
+                    b_col[j] += hit & (b_hit[j] ^ 1)
+                    b_hit[j] = hit
             if keep:
                 c = k - k_begin + col0
                 for j in range(m):
@@ -276,12 +306,12 @@ def advance(a, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, free_g
             i = i0 + j
             speed[i] = b_v[j]
             pos[i] = b_x[j]
-            colliding[i] = b_hit[j]
+            colliding[i] = b_hit[j] != 0
             collisions[i] = b_col[j]
             if derive:
                 min_bumper_gap[i] = b_mgap[j]
                 brakings[i] = b_brk[j]
-                was_braking[i] = b_was[j]
+                was_braking[i] = b_was[j] != 0
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
