@@ -345,3 +345,20 @@ def test_fast_rejects_bad_input(drivers):
         fast.simulate(trace, drivers.subset(slice(0, 0)), EngineConfig(step_s=1.0))
     with pytest.raises(EcosumoError, match="chunk_steps"):
         fast.simulate_reduce(trace, drivers, EngineConfig(step_s=1.0), chunk_steps=0)
+
+
+def test_braking_threshold_decides_as_the_division_does():
+    """The streamed step tests ``dv <= division_thresholds(limit, dt)`` where derive_chunk
+    tests ``dv / dt <= limit``: the same answer for every dv, checked at the threshold's
+    neighbouring floats (where a rounding could flip it) and on random speed changes."""
+    rng = np.random.default_rng(5)
+    limits = np.concatenate([-rng.uniform(1.0, 10.0, 500), [-7.499999, -9.0, 0.0, -0.0,
+                                                            np.inf, -np.inf, np.nan]])
+    for dt in (0.1, 1.0, 0.05, 0.3, 0.001):
+        drop = fast.kernel.division_thresholds(limits, dt)
+        ulps = np.arange(-40, 41)
+        for lim, d in zip(limits, drop):
+            dv = np.concatenate([d + ulps * np.spacing(d) if np.isfinite(d) else [d],
+                                 rng.uniform(-12.0, 1.0, 40) * dt, [np.nan, np.inf, -np.inf]])
+            with np.errstate(over="ignore"):  # the huge dv of limit -inf overflow to -inf
+                assert np.array_equal(dv / dt <= lim, dv <= d), (lim, dt)

@@ -26,13 +26,18 @@ from __future__ import annotations
 
 import numpy as np
 from numba import njit
+from numba.cpython.unsafe.numbers import trailing_zeros
 
-from ecosumo._intrinsics import pow_int_products, pow_libm
+from ecosumo._intrinsics import bits_float, float_bits, pow_int_products, pow_libm
 
 #: SUMO's NUMERICAL_EPS (src/utils/common/StdDefs.h) [m or m/s].
 NUMERICAL_EPS = 0.001
 #: Drivers advanced together through a time chunk (their state stays in L1 cache).
 DRIVER_BLOCK = 32
+# Rows of advance's per-block arrays: the drivers' constants, their float and int state.
+_A, _TAU, _S0, _TSAB, _GUARD, _COMF, _EMER, _DROP, _N_CONST = range(9)
+_V, _X, _MINGAP, _N_STATE_F = range(4)
+_HIT, _COL, _BRK, _WAS, _N_STATE_I = range(5)
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
@@ -81,6 +86,67 @@ def arrival_free_speed(speed, dist_to_arrival, lane_max, a, tau, two_sqrt_ab, de
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def idm_substep(nw, g, vl, tau, two_sqrt_ab, s0, a, desired, dt, inv_iters, iters,
+                pow2_iters):
+    """One sub-step of :func:`idm_speed` with ``respect_min_gap``, branch-free, and the pow
+    from :func:`ecosumo._intrinsics.pow_int_products`: ``(speed, gap, doubtful)``. Where
+    ``doubtful`` is False these are :func:`idm_speed`'s values, bit for bit; ``x / iters`` is
+    ``x * inv_iters`` when iters is a power of two (the same bits)."""
+    s = nw * tau + nw * (nw - vl) / two_sqrt_ab
+    s = (s if s > 0.0 else 0.0) + s0
+    g = g if g > NUMERICAL_EPS else NUMERICAL_EPS
+    p4, unsure = pow_int_products(nw / desired, 4.0)
+    acc = a * (1.0 - p4 - (s * s) / (g * g))
+    if pow2_iters:
+        nw = nw + acc * dt * inv_iters
+    else:
+        nw = nw + acc * dt / iters
+    nw = nw if nw > 0.0 else 0.0
+    if pow2_iters:
+        shrink = (nw - vl) * dt * inv_iters
+    else:
+        shrink = (nw - vl) * dt / iters
+    return nw, g - (shrink if shrink > 0.0 else 0.0), unsure
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def division_thresholds(limit, divisor):
+    """Per value of ``limit`` [N], the largest float d with ``d / divisor <= limit`` (IEEE
+    division), for ``divisor`` > 0. ``d / divisor`` is monotone in d, so for every float x,
+    ``x / divisor <= limit`` exactly when ``x <= threshold`` (NaN compares false on both
+    sides): one comparison replaces a division in the step (derive's braking test). Found by
+    bisection over the floats in their order (at most 64 halvings)."""
+    out = np.empty(limit.size)
+    for i in range(limit.size):
+        lim = limit[i]
+        if not lim == lim or lim == np.inf:  # NaN: never true; inf: true but for NaN
+            out[i] = lim
+            continue
+        lo, hi = _order_key(-np.inf), _order_key(np.inf)  # lo passes, hi fails
+        while lo + 1 < hi:
+            mid = (lo >> 1) + (hi >> 1) + (lo & hi & 1)  # the floor of the mean, no overflow
+            if _key_float(mid) / divisor <= lim:
+                lo = mid
+            else:
+                hi = mid
+        out[i] = _key_float(lo)
+    return out
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _order_key(x):
+    """An int64 that orders as the float ``x`` does (-0.0 just below +0.0), NaN aside."""
+    b = float_bits(x)
+    return b ^ ((b >> 63) & 0x7FFFFFFFFFFFFFFF)
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _key_float(key):
+    """The float of :func:`_order_key` ``key`` (the mapping is its own inverse)."""
+    return bits_float(key ^ ((key >> 63) & 0x7FFFFFFFFFFFFFFF))
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def finalize_speed(v, v_follow, a, emergency_decel, comfort_decel, max_speed, lane_max, dt,
                    eps_speed):
     """SUMO's ``MSCFModel::finalizeSpeed`` and executeMove's speed clamp: the next speed from
@@ -124,8 +190,7 @@ def leader_lane_motion(schedule_m_s, depart_pos_m, dt):
 def advance(a, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, free_gap_guard,
             max_speed, lane_max, lane_end, delta, dt, iters, leader_speed, leader_back,
             k_begin, k_end, speed, pos, colliding, collisions, out_speed, out_pos, pos_offset,
-            col0, derive, derive_dt, leader_gap_pos, limit, brakings, min_bumper_gap,
-            was_braking):
+            col0, derive, leader_gap_pos, brake_drop, brakings, min_bumper_gap, was_braking):
     """Advance every follower from row ``k_begin - 1`` to row ``k_end - 1``.
 
     Parameters (SI units; per-driver arrays [N])
@@ -147,23 +212,25 @@ def advance(a, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, free_g
         goes to column ``k - k_begin + col0``; positions are written minus ``pos_offset``.
     derive : also do :func:`derive_chunk`'s work in the same pass, on the values just computed
         (issue 22: the streamed engine without a reducer then writes no chunk at all), for
-        rows after the first of the run: acceleration ``(v[k] - v[k-1]) / derive_dt`` (the
-        configured step, as ``derive_chunk`` is given), gap
-        ``leader_gap_pos[k] - (pos - pos_offset)``, a braking where ``accel <= limit`` begins
-        (``was_braking`` [N] bool, updated), ``brakings`` and ``min_bumper_gap`` [N]
-        accumulated. The same operations as :func:`derive_chunk`, so the same bits.
+        rows after the first of the run: gap ``leader_gap_pos[k] - (pos - pos_offset)``, a
+        braking where ``(v[k] - v[k-1]) / dt <= limit`` begins (``was_braking`` [N] bool,
+        updated), ``brakings`` and ``min_bumper_gap`` [N] accumulated. The braking test is
+        ``v[k] - v[k-1] <= brake_drop`` with ``brake_drop = division_thresholds(limit, dt)``
+        [N]: the same outcome as :func:`derive_chunk`'s division, for every value.
     leader_gap_pos : [K] the leader's back in the output frame, ``leader_pos - length``.
 
     Each step sweeps a block of drivers in branch-free loops the compiler vectorises (IDM
-    sub-steps with :func:`ecosumo._intrinsics.pow_int_products`); drivers whose pow could not be
-    certified, or for whom the arrival bound might bind, are then recomputed exactly
-    (:func:`idm_speed` with :func:`free_road_term`, :func:`arrival_free_speed`).
+    sub-steps with :func:`ecosumo._intrinsics.pow_int_products`, finalizeSpeed, the collision
+    and derive updates), into a second copy of the block's state; drivers whose pow could not
+    be certified, or for whom the arrival bound might bind, are then recomputed from the first
+    copy exactly (:func:`idm_speed` with :func:`free_road_term`, :func:`arrival_free_speed`),
+    found by a bit mask. At one sub-step (``iters == 1``, steps up to 0.25 s) the whole step is
+    one loop over the block.
     """
     n = a.size
     keep = out_speed.shape[1] > 0
     eps_speed = 0.1 * NUMERICAL_EPS * dt
     desired = max(NUMERICAL_EPS, lane_max)
-    # x / iters == x * (1 / iters) exactly when iters is a power of two (1, 2, 4, ...).
     inv_iters = 1.0 / iters
     pow2_iters = (iters & (iters - 1)) == 0
     always_exact = delta != 4.0
@@ -171,147 +238,134 @@ def advance(a, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, free_g
         # The arrival bound's speed map is monotone only for moderate a*dt/iters.
         if not a[i] * dt / iters * 4.0 / lane_max < 0.5:
             always_exact = True
-    # Per-block copies of the drivers' constants and state, indexed by the block's own j: the
-    # loops read them contiguously (indexing the [N] arrays by i0 + j made numba's wraparound
-    # check turn every load into a gather). Flags are int64 0/1, as wide as the doubles, so
-    # the loops that mix them vectorise.
-    b_a = np.empty(DRIVER_BLOCK)
-    b_tau = np.empty(DRIVER_BLOCK)
-    b_s0 = np.empty(DRIVER_BLOCK)
-    b_tsab = np.empty(DRIVER_BLOCK)
-    b_guard = np.empty(DRIVER_BLOCK)
-    b_comf = np.empty(DRIVER_BLOCK)
-    b_emer = np.empty(DRIVER_BLOCK)
-    b_v = np.empty(DRIVER_BLOCK)
-    b_x = np.empty(DRIVER_BLOCK)
-    b_lim = np.empty(DRIVER_BLOCK)
-    b_mgap = np.empty(DRIVER_BLOCK)
-    b_col = np.zeros(DRIVER_BLOCK, dtype=np.int64)
-    b_brk = np.zeros(DRIVER_BLOCK, dtype=np.int64)
-    b_hit = np.zeros(DRIVER_BLOCK, dtype=np.int64)
-    b_was = np.zeros(DRIVER_BLOCK, dtype=np.int64)
-    new = np.empty(DRIVER_BLOCK)
-    gap = np.empty(DRIVER_BLOCK)
-    uncertain = np.zeros(DRIVER_BLOCK, dtype=np.int64)
-    free_check = np.zeros(DRIVER_BLOCK, dtype=np.int64)
     exact = np.int64(always_exact)
+    # Per-block copies of the drivers' constants and of their state, indexed by the block's
+    # own j (indexing the [N] arrays by i0 + j made numba's wraparound check turn every load
+    # into a gather), as rows of a few 2-D arrays (the compiler checks every pair of arrays
+    # a vectorised loop writes and reads for overlap, at each entry of the loop: with one
+    # array per field these checks cost more than the loop); the state twice, this row's
+    # (cf, ci) and the next (nf, ni), swapped per step. Flags are int64 0/1, as wide as the
+    # doubles, so the loops that mix them vectorise.
+    cst = np.zeros((_N_CONST, DRIVER_BLOCK))
+    cst[_DROP] = -np.inf
+    cf, nf = np.zeros((_N_STATE_F, DRIVER_BLOCK)), np.zeros((_N_STATE_F, DRIVER_BLOCK))
+    ci = np.zeros((_N_STATE_I, DRIVER_BLOCK), dtype=np.int64)
+    ni = np.zeros((_N_STATE_I, DRIVER_BLOCK), dtype=np.int64)
+    work = np.zeros((2, DRIVER_BLOCK))  # the sub-steps' speed and gap (iters > 1)
+    doubt = np.zeros(DRIVER_BLOCK, dtype=np.int64)
     for i0 in range(0, n, DRIVER_BLOCK):
         m = min(DRIVER_BLOCK, n - i0)
         for j in range(m):
             i = i0 + j
-            b_a[j] = a[i]
-            b_tau[j] = tau[i]
-            b_s0[j] = min_gap[i]
-            b_tsab[j] = two_sqrt_ab[i]
-            b_guard[j] = free_gap_guard[i]
-            b_comf[j] = comfort_decel[i]
-            b_emer[j] = emergency_decel[i]
-            b_v[j] = speed[i]
-            b_x[j] = pos[i]
-            b_hit[j] = colliding[i]
-            b_col[j] = collisions[i]
+            cst[_A, j] = a[i]
+            cst[_TAU, j] = tau[i]
+            cst[_S0, j] = min_gap[i]
+            cst[_TSAB, j] = two_sqrt_ab[i]
+            cst[_GUARD, j] = free_gap_guard[i]
+            cst[_COMF, j] = comfort_decel[i]
+            cst[_EMER, j] = emergency_decel[i]
+            cf[_V, j] = speed[i]
+            cf[_X, j] = pos[i]
+            ci[_HIT, j] = colliding[i]
+            ci[_COL, j] = collisions[i]
             if derive:
-                b_lim[j] = limit[i]
-                b_mgap[j] = min_bumper_gap[i]
-                b_brk[j] = brakings[i]
-                b_was[j] = was_braking[i]
+                cst[_DROP, j] = brake_drop[i]
+                cf[_MINGAP, j] = min_bumper_gap[i]
+                ci[_BRK, j] = brakings[i]
+                ci[_WAS, j] = was_braking[i]
         for k in range(k_begin, k_end):
             vl = leader_speed[k - 1]
             back = leader_back[k - 1]
             back_now = leader_back[k]
+            gap_now = leader_gap_pos[k] if derive else 0.0
             free_may_bind = np.int64(always_exact or vl > lane_max)
-            # planMove, follower term (MSCFModel_IDM::_v), vectorised over the block.
-            flagged = 0
-            for j in range(m):
-                g = (back - b_x[j] - b_s0[j]) + b_s0[j]
-                new[j] = b_v[j]
-                gap[j] = g
-                uncertain[j] = exact
-                f = free_may_bind | np.int64(g > b_guard[j]) | np.int64(b_v[j] > lane_max)
-                free_check[j] = f
-                flagged += f
-            for _ in range(iters):
+            mask = np.int64(0)  # bit j: driver j is recomputed exactly
+            if iters == 1:  # planMove, finalizeSpeed, executeMove, collision and derive
                 for j in range(m):
-                    nw = new[j]
-                    s = nw * b_tau[j] + nw * (nw - vl) / b_tsab[j]
-                    s = (s if s > 0.0 else 0.0) + b_s0[j]
-                    g = gap[j]
-                    g = g if g > NUMERICAL_EPS else NUMERICAL_EPS
-                    p4, unsure = pow_int_products(nw / desired, 4.0)
-                    acc = b_a[j] * (1.0 - p4 - (s * s) / (g * g))
-                    if pow2_iters:
-                        nw = nw + acc * dt * inv_iters
-                    else:
-                        nw = nw + acc * dt / iters
-                    nw = nw if nw > 0.0 else 0.0
-                    if pow2_iters:
-                        shrink = (nw - vl) * dt * inv_iters
-                    else:
-                        shrink = (nw - vl) * dt / iters
-                    gap[j] = g - (shrink if shrink > 0.0 else 0.0)
-                    new[j] = nw
-                    u = np.int64(unsure)
-                    uncertain[j] = uncertain[j] | u
-                    flagged += u
-            if flagged + exact > 0:  # the few drivers the vectorised sweep cannot decide
+                    v = cf[_V, j]
+                    s0 = cst[_S0, j]
+                    g = (back - cf[_X, j] - s0) + s0
+                    nw, _, unsure = idm_substep(v, g, vl, cst[_TAU, j], cst[_TSAB, j], s0,
+                                                cst[_A, j], desired, dt, 1.0, 1, True)
+                    flag = (exact | np.int64(unsure) | free_may_bind
+                            | np.int64(g > cst[_GUARD, j]) | np.int64(v > lane_max))
+                    mask |= flag << j
+                    _move(j, nw, cst, cf, ci, nf, ni, max_speed, lane_max, dt, eps_speed,
+                          back_now, gap_now, pos_offset)
+            else:  # the same with the sub-steps in loops of their own
                 for j in range(m):
-                    if uncertain[j] | free_check[j]:
-                        v = b_v[j]
-                        if uncertain[j]:
-                            new[j] = idm_speed(back - b_x[j] - b_s0[j], v, vl, lane_max,
-                                               b_a[j], b_tau[j], b_s0[j], b_tsab[j], delta, dt,
-                                               iters, True)
-                        if free_check[j]:
-                            dist = lane_end - b_x[j] - lane_max * dt
-                            v_free = arrival_free_speed(v, dist, lane_max, b_a[j], b_tau[j],
-                                                        b_tsab[j], delta, dt, iters)
-                            new[j] = min(new[j], v_free)
-            # finalizeSpeed, executeMove, collision check; with derive also derive_chunk's
-            # operations on the values it would read back (two loops: no branch inside).
-            if derive:
+                    g = (back - cf[_X, j] - cst[_S0, j]) + cst[_S0, j]
+                    work[0, j] = cf[_V, j]
+                    work[1, j] = g
+                    doubt[j] = (exact | free_may_bind | np.int64(g > cst[_GUARD, j])
+                                | np.int64(cf[_V, j] > lane_max))
+                for _ in range(iters):
+                    for j in range(m):
+                        nw, g, unsure = idm_substep(work[0, j], work[1, j], vl, cst[_TAU, j],
+                                                    cst[_TSAB, j], cst[_S0, j], cst[_A, j],
+                                                    desired, dt, inv_iters, iters, pow2_iters)
+                        work[0, j] = nw
+                        work[1, j] = g
+                        doubt[j] |= np.int64(unsure)
                 for j in range(m):
-                    v = b_v[j]
-                    v_next = finalize_speed(v, new[j], b_a[j], b_emer[j], b_comf[j],
-                                            max_speed, lane_max, dt, eps_speed)
-                    x = b_x[j] + v_next * dt
-                    b_v[j] = v_next
-                    b_x[j] = x
-                    hit = np.int64(back_now - x < -NUMERICAL_EPS)
-                    b_col[j] += hit & (b_hit[j] ^ 1)
-                    b_hit[j] = hit
-                    acc = (v_next - v) / derive_dt
-                    g = leader_gap_pos[k] - (x - pos_offset)
-                    lo = b_mgap[j]
-                    b_mgap[j] = g if g < lo else lo
-                    now = np.int64(acc <= b_lim[j])
-                    b_brk[j] += now & (b_was[j] ^ 1)
-                    b_was[j] = now
-            else:
-                for j in range(m):
-                    v = b_v[j]
-                    v_next = finalize_speed(v, new[j], b_a[j], b_emer[j], b_comf[j],
-                                            max_speed, lane_max, dt, eps_speed)
-                    x = b_x[j] + v_next * dt
-                    b_v[j] = v_next
-                    b_x[j] = x
-                    hit = np.int64(back_now - x < -NUMERICAL_EPS)
-                    b_col[j] += hit & (b_hit[j] ^ 1)
-                    b_hit[j] = hit
+                    mask |= doubt[j] << j
+                    _move(j, work[0, j], cst, cf, ci, nf, ni, max_speed, lane_max, dt,
+                          eps_speed, back_now, gap_now, pos_offset)
+            while mask != 0:  # the few drivers the sweep could not decide, from this row
+                j = trailing_zeros(mask)
+                mask &= mask - 1
+                v = cf[_V, j]
+                x = cf[_X, j]
+                s0 = cst[_S0, j]
+                nw = idm_speed(back - x - s0, v, vl, lane_max, cst[_A, j], cst[_TAU, j], s0,
+                               cst[_TSAB, j], delta, dt, iters, True)
+                if free_may_bind or (back - x - s0) + s0 > cst[_GUARD, j] or v > lane_max:
+                    dist = lane_end - x - lane_max * dt
+                    nw = min(nw, arrival_free_speed(v, dist, lane_max, cst[_A, j],
+                                                    cst[_TAU, j], cst[_TSAB, j], delta, dt,
+                                                    iters))
+                _move(j, nw, cst, cf, ci, nf, ni, max_speed, lane_max, dt, eps_speed, back_now,
+                      gap_now, pos_offset)
+            cf, nf = nf, cf
+            ci, ni = ni, ci
             if keep:
                 c = k - k_begin + col0
                 for j in range(m):
-                    out_speed[i0 + j, c] = b_v[j]
-                    out_pos[i0 + j, c] = b_x[j] - pos_offset
+                    out_speed[i0 + j, c] = cf[_V, j]
+                    out_pos[i0 + j, c] = cf[_X, j] - pos_offset
         for j in range(m):
             i = i0 + j
-            speed[i] = b_v[j]
-            pos[i] = b_x[j]
-            colliding[i] = b_hit[j] != 0
-            collisions[i] = b_col[j]
+            speed[i] = cf[_V, j]
+            pos[i] = cf[_X, j]
+            colliding[i] = ci[_HIT, j] != 0
+            collisions[i] = ci[_COL, j]
             if derive:
-                min_bumper_gap[i] = b_mgap[j]
-                brakings[i] = b_brk[j]
-                was_braking[i] = b_was[j] != 0
+                min_bumper_gap[i] = cf[_MINGAP, j]
+                brakings[i] = ci[_BRK, j]
+                was_braking[i] = ci[_WAS, j] != 0
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _move(j, v_follow, cst, cf, ci, nf, ni, max_speed, lane_max, dt, eps_speed, back_now,
+          gap_now, pos_offset):
+    """finalizeSpeed, executeMove and the collision check of block driver j, and derive's
+    braking and gap updates (harmless when not derived: their results are then not read),
+    from this row's state (cf, ci) into the next row's (nf, ni)."""
+    v = cf[_V, j]
+    v_next = finalize_speed(v, v_follow, cst[_A, j], cst[_EMER, j], cst[_COMF, j], max_speed,
+                            lane_max, dt, eps_speed)
+    x_next = cf[_X, j] + v_next * dt
+    nf[_V, j] = v_next
+    nf[_X, j] = x_next
+    hit = np.int64(back_now - x_next < -NUMERICAL_EPS)
+    ni[_COL, j] = ci[_COL, j] + (hit & (ci[_HIT, j] ^ 1))
+    ni[_HIT, j] = hit
+    g = gap_now - (x_next - pos_offset)
+    lo = cf[_MINGAP, j]
+    nf[_MINGAP, j] = g if g < lo else lo
+    now = np.int64(v_next - v <= cst[_DROP, j])
+    ni[_BRK, j] = ci[_BRK, j] + (now & (ci[_WAS, j] ^ 1))
+    ni[_WAS, j] = now
 
 
 @njit(cache=True, nogil=True, error_model="numpy")

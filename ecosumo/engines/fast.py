@@ -60,7 +60,7 @@ _EMERGENCY_TOL_M_S2 = 1e-6
 
 #: advance's derive arguments when it only steps (``simulate``: ``base.assemble`` derives;
 #: ``simulate_reduce`` with a reducer: ``derive_chunk`` on the written chunk).
-_NO_DERIVE = (False, 1.0, np.empty(0), np.empty(0), np.empty(0, dtype=np.int64), np.empty(0),
+_NO_DERIVE = (False, np.empty(0), np.empty(0), np.empty(0, dtype=np.int64), np.empty(0),
               np.empty(0, dtype=np.bool_))
 
 
@@ -189,6 +189,7 @@ def simulate_reduce(trace: Trace, drivers: Drivers, config: EngineConfig = Engin
     chunk_steps = min(chunk_steps, k_rows)
     emergency = np.maximum(config.emergency_decel_m_s2, drivers.b_m_s2)
     limit = -(emergency - _EMERGENCY_TOL_M_S2)  # as base.assemble
+    brake_drop = kernel.division_thresholds(limit, dt)  # dv / dt <= limit iff dv <= brake_drop
     leader_pos = s.leader_pos_lane - LEADER_DEPART_POS_M
     leader_gap_pos = leader_pos - LEADER_LENGTH_M  # derive_chunk's (leader_pos - length)
     cols = chunk_steps if reducer is not None else 1  # without a reducer only row 0 is kept
@@ -220,7 +221,7 @@ def simulate_reduce(trace: Trace, drivers: Drivers, config: EngineConfig = Engin
                                     min_gap)
             kernel.advance(*s.args, s.leader_speed, s.leader_back_lane, start + first, stop,
                            state_v, state_x, colliding, collisions, none, none,
-                           LEADER_DEPART_POS_M, first, True, dt, leader_gap_pos, limit,
+                           LEADER_DEPART_POS_M, first, True, leader_gap_pos, brake_drop,
                            brakings, min_gap, prev_limit)
             continue
         # With a reducer the chunk is written and then derived in a second pass: deriving in
