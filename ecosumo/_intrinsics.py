@@ -80,17 +80,27 @@ _SIGN = 1 << 63
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def pow_int_products(x, exponent):
-    """x**3 or x**4 (``exponent`` 3.0 or 4.0) from error-free products, and whether pow might
-    differ from it.
+def pow_int_candidates(x, exponent):
+    """x**3 or x**4 (``exponent`` 3.0 or 4.0) from error-free products, and what is certain
+    of the C library's ``pow(x, exponent)``.
 
     Returns
     -------
     value : float
-        The correctly rounded power (signed zero for x = +-0).
-    doubtful : bool
-        True where ``value`` is not certainly the C library's ``pow(x, exponent)``; then call
-        pow. Branch-free, so loops over it vectorise.
+        The correctly rounded power r (signed zero for x = +-0).
+    other : float
+        r's neighbour on the side of the exact power.
+    certain : bool
+        pow certainly returns ``value``.
+    bracketed : bool
+        pow certainly returns ``value`` or ``other``: pow errs by less than 0.55 ulp and the
+        exact power lies within half an ulp of r, so the float one ulp beyond r on the other
+        side (1 + |residual| away) and those two ulps away are out of its reach (where r's
+        mantissa is not zero, so that the ulp below r is the ulp above; and within
+        1e-70..1e70, where the bound holds). A caller whose result is the same for both
+        candidates (``1 - p`` rounding to the same float, say) then needs no pow.
+
+    Branch-free, so loops over it vectorise.
     """
     ax = abs(x)
     p = x * x
@@ -103,14 +113,36 @@ def pow_int_products(x, exponent):
         lo = fma(p, p, -hi) + 2.0 * p * e1  # x**4 = hi + lo (+ e1**2)
     r = hi + lo
     residual = (hi - r) + lo  # x**exponent - r
-    bits = float_bits(r) & ~_SIGN
+    r_bits = float_bits(r)
+    bits = r_bits & ~_SIGN
     ulp = bits_float((bits & ~_MANTISSA) - (52 << 52))
     narrow = (ax >= POW_NARROW_MIN) & (ax <= POW_NARROW_MAX)
     wide = (ax >= POW_WIDE_MIN) & (ax <= POW_WIDE_MAX)
     margin = POW_MARGIN_ULP if narrow else POW_MARGIN_WIDE_ULP
     zero = x == 0.0
-    certain = wide & ((bits & _MANTISSA) != 0) & (abs(residual) <= margin * ulp)
-    return (hi if zero else r), ~(certain | zero)
+    inside = wide & ((bits & _MANTISSA) != 0)
+    certain = (inside & (abs(residual) <= margin * ulp)) | zero
+    # one step of the bit pattern up in magnitude where the exact power lies beyond r
+    away = (residual > 0.0) == (r > 0.0)
+    other = bits_float(r_bits + (1 if away else -1))
+    return (hi if zero else r), other, certain, inside | zero
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def pow_int_products(x, exponent):
+    """x**3 or x**4 (``exponent`` 3.0 or 4.0) from error-free products, and whether pow might
+    differ from it (:func:`pow_int_candidates`).
+
+    Returns
+    -------
+    value : float
+        The correctly rounded power (signed zero for x = +-0).
+    doubtful : bool
+        True where ``value`` is not certainly the C library's ``pow(x, exponent)``; then call
+        pow. Branch-free, so loops over it vectorise.
+    """
+    value, _, certain, _ = pow_int_candidates(x, exponent)
+    return value, ~certain
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")

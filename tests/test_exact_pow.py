@@ -12,7 +12,9 @@ import math
 
 import numpy as np
 
-from ecosumo._intrinsics import pow_libm_array
+from numba import njit
+
+from ecosumo._intrinsics import pow_int_candidates, pow_libm_array
 
 
 def test_certified_pow_is_the_c_library_pow():
@@ -37,3 +39,32 @@ def test_certified_pow_is_the_c_library_pow():
     # shape kept, 0-d included (the numpy reference of PHEMlight5 calls it on any shape)
     assert pow_libm_array(3.0, 4.0).shape == () and pow_libm_array(3.0, 4.0) == 81.0
     assert pow_libm_array(np.ones((2, 3)), 3.0).shape == (2, 3)
+
+
+@njit
+def _candidates(x, exponent):
+    value, other = np.empty(x.size), np.empty(x.size)
+    certain, bracketed = np.empty(x.size, np.bool_), np.empty(x.size, np.bool_)
+    for i in range(x.size):
+        value[i], other[i], certain[i], bracketed[i] = pow_int_candidates(x[i], exponent)
+    return value, other, certain, bracketed
+
+
+def test_uncertain_pow_is_one_of_the_two_candidates():
+    """Where the product is not certainly pow's result, pow returns it or its neighbour on
+    the side of the exact power (the IDM kernel then needs no pow if both give the same
+    1 - p): checked on arguments chosen to be close to a rounding midpoint."""
+    rng = np.random.default_rng(22)
+    x = np.r_[rng.uniform(0.0, 1.3, 400_000), rng.uniform(-2.0, 2.0, 40_000),
+              10.0 ** rng.uniform(-75, 75, 40_000), 0.0, -0.0, 0.5, 1.0, 1e-3, 1e70]
+    for exponent in (3.0, 4.0):
+        value, other, certain, bracketed = _candidates(x, exponent)
+        want = np.array([math.pow(t, exponent) for t in x.tolist()])
+        assert np.array_equal(value[certain], want[certain])
+        assert certain[bracketed].mean() < 1.0 and not (certain & ~bracketed).any()
+        doubt = bracketed & ~certain
+        got = want[doubt]
+        assert ((got == value[doubt]) | (got == other[doubt])).all()
+        # the test can fail: pow takes the neighbour for some of them, which is one ulp off
+        assert (got == other[doubt]).sum() > 0 and (got == value[doubt]).sum() > 0
+        assert (np.abs(other - value) == np.spacing(np.abs(value)))[doubt].all()

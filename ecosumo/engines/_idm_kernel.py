@@ -28,7 +28,7 @@ import numpy as np
 from numba import njit
 from numba.cpython.unsafe.numbers import trailing_zeros
 
-from ecosumo._intrinsics import bits_float, float_bits, pow_int_products, pow_libm
+from ecosumo._intrinsics import bits_float, float_bits, pow_int_candidates, pow_libm
 
 #: SUMO's NUMERICAL_EPS (src/utils/common/StdDefs.h) [m or m/s].
 NUMERICAL_EPS = 0.001
@@ -89,14 +89,20 @@ def arrival_free_speed(speed, dist_to_arrival, lane_max, a, tau, two_sqrt_ab, de
 def idm_substep(nw, g, vl, tau, two_sqrt_ab, s0, a, desired, dt, inv_iters, iters,
                 pow2_iters):
     """One sub-step of :func:`idm_speed` with ``respect_min_gap``, branch-free, and the pow
-    from :func:`ecosumo._intrinsics.pow_int_products`: ``(speed, gap, doubtful)``. Where
-    ``doubtful`` is False these are :func:`idm_speed`'s values, bit for bit; ``x / iters`` is
-    ``x * inv_iters`` when iters is a power of two (the same bits)."""
+    from :func:`ecosumo._intrinsics.pow_int_candidates`: ``(speed, gap, doubtful)``. Where
+    ``doubtful`` is False these are :func:`idm_speed`'s values, bit for bit (``1 - pow`` is
+    all the IDM uses of the pow, so a pow between two candidates with the same ``1 - p`` is
+    decided too: of the UDDS driver-steps at 0.1 s, 2.7 % are not certain, 0.08 % not
+    decided); ``x / iters`` is ``x * inv_iters`` when iters is a power of two (the same
+    bits)."""
     s = nw * tau + nw * (nw - vl) / two_sqrt_ab
     s = (s if s > 0.0 else 0.0) + s0
     g = g if g > NUMERICAL_EPS else NUMERICAL_EPS
-    p4, unsure = pow_int_products(nw / desired, 4.0)
-    acc = a * (1.0 - p4 - (s * s) / (g * g))
+    p4, other, certain, bracketed = pow_int_candidates(nw / desired, 4.0)
+    free = 1.0 - p4
+    # pow's result is p4 or other where bracketed: if both give the same 1 - p4, so does pow
+    unsure = ~certain & ~(bracketed & (free == 1.0 - other))
+    acc = a * (free - (s * s) / (g * g))
     if pow2_iters:
         nw = nw + acc * dt * inv_iters
     else:
@@ -220,7 +226,7 @@ def advance(a, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, free_g
     leader_gap_pos : [K] the leader's back in the output frame, ``leader_pos - length``.
 
     Each step sweeps a block of drivers in branch-free loops the compiler vectorises (IDM
-    sub-steps with :func:`ecosumo._intrinsics.pow_int_products`, finalizeSpeed, the collision
+    sub-steps with :func:`ecosumo._intrinsics.pow_int_candidates`, finalizeSpeed, the collision
     and derive updates), into a second copy of the block's state; drivers whose pow could not
     be certified, or for whom the arrival bound might bind, are then recomputed from the first
     copy exactly (:func:`idm_speed` with :func:`free_road_term`, :func:`arrival_free_speed`),
