@@ -32,11 +32,11 @@ from ecosumo._intrinsics import bits_float, float_bits, pow_int_candidates, pow_
 
 #: SUMO's NUMERICAL_EPS (src/utils/common/StdDefs.h) [m or m/s].
 NUMERICAL_EPS = 0.001
-#: Drivers advanced together through a time chunk (their state stays in L1 cache: 64 drivers'
-#: constants, two copies of their state and the sub-steps' scratch are 13 KB). At most 64: advance's bit mask of the
-#: drivers to recompute is an int64 (bit 63 the sign; its arithmetic wraps). 64 rather than
-#: 32: 0.5 ns less per driver-step at 100, 1000 and 10000 drivers (fewer loop entries, each
-#: paying the vectorised loop's overlap checks).
+#: Drivers advanced together through a time chunk (their state stays in L1 cache: 64
+#: drivers' constants, two copies of their state and the sub-steps' scratch are 13 KB). At
+#: most 64: advance's bit mask of the drivers to recompute is an int64 (bit 63 the sign; its
+#: arithmetic wraps). 64 rather than 32: 0.5 ns less per driver-step at 100, 1000 and 10000
+#: drivers (fewer loop entries, each paying the vectorised loop's overlap checks).
 DRIVER_BLOCK = 64
 # Rows of advance's per-block arrays: the drivers' constants, their float and int state.
 _A, _TAU, _S0, _TSAB, _GUARD, _COMF, _EMER, _DROP, _N_CONST = range(9)
