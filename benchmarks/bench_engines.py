@@ -13,7 +13,9 @@ while its four [N, K] arrays stay below ``--max-array-gb``. SUMO runs are skippe
 ``--sumo-max`` drivers (10,000 pairs would take several minutes at 0.1 s here). Below the
 table: issue 22's per-driver-step ratio against its target of 250x, and with
 ``--kernel-breakdown N`` the fast engine's parts at N drivers in CPU time (the IDM step alone,
-its output written into chunks of two sizes, and simulate_reduce with both).
+its output written into chunks of two sizes, and simulate_reduce with both), then the hot
+loop's operations and bytes per driver-step, the floor they set on this machine (each kind of
+operation timed here in a vectorised loop) and how far the streamed engine is above it.
 """
 
 from __future__ import annotations
@@ -25,6 +27,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from numba import njit
 
 from ecosumo.engines import fast, sumo
 from ecosumo.engines.base import LEADER_DEPART_POS_M, EngineConfig
@@ -174,10 +177,76 @@ def kernel_breakdown(trace: Trace, config: EngineConfig, n: int, repeat: int) ->
     print(f"  advance writing into {default_rows:4d}-row chunks (default) "
           f"{cpu_ns(advance_into(default_rows)):6.2f}")
     print(f"  advance writing into   16-row chunks           {cpu_ns(advance_into(16)):6.2f}")
-    print(f"  simulate_reduce, default chunks                "
-          f"{cpu_ns(lambda: fast.simulate_reduce(trace, drivers, config)):6.2f}")
-    print(f"  simulate_reduce, 16-row chunks                 "
+    streamed = cpu_ns(lambda: fast.simulate_reduce(trace, drivers, config))
+    print(f"  simulate_reduce (no reducer), default chunks   {streamed:6.2f}")
+    print(f"  simulate_reduce (no reducer), 16-row chunks    "
           f"{cpu_ns(lambda: fast.simulate_reduce(trace, drivers, config, chunk_steps=16)):6.2f}")
+    if setup.iters == 1:  # one IDM sub-step: the loop counted in HOT_LOOP_OPS
+        arithmetic_floor(streamed)
+
+
+#: Operations of one driver-step in the streamed engine's hot loop (``_idm_kernel.advance`` at
+#: one sub-step with derive), counted from the source: IEEE divisions (``v (v - vL) / 2sqrt(ab)``,
+#: ``v / vDes`` for the pow, ``s^2 / g^2``, finalizeSpeed's ``(vMax - v) / dt * dt``); other
+#: floating-point arithmetic (add, subtract, multiply, FMA: 11 of them the certified pow's
+#: error-free products); min/max/selects; compares, bit operations and integer updates.
+HOT_LOOP_OPS = {"divide": 4, "add/mul/fma": 43, "min/max/select": 18, "compare/logic": 46}
+#: Bytes per driver-step that loop moves: 15 doubles loaded (8 constants, 7 state), 7 stored,
+#: all in L1 (a block's state stays there through a chunk); main memory sees the [N] arrays
+#: once per chunk (~22 values per driver per 262 steps at N = 1000: under 1 byte).
+HOT_LOOP_BYTES = {"L1 load": 120, "L1 store": 56}
+
+
+@njit(cache=True, error_model="numpy")
+def _lane_ops(x, y, rounds):
+    """8 independent multiply-adds' worth of vectorisable arithmetic per element, no FMA
+    contraction (numba's default): the throughput of plain floating-point operations."""
+    for _ in range(rounds):
+        for i in range(x.size):
+            t = x[i]
+            y[i] = (((t * 1.0000001 + 0.5) * 0.9999999 + 0.25) * 1.0000002 + 0.125) * 0.9999998
+    return y
+
+
+@njit(cache=True, error_model="numpy")
+def _lane_divs(x, y, rounds):
+    """One vectorisable IEEE division per element."""
+    for _ in range(rounds):
+        for i in range(x.size):
+            y[i] = 1.5 / x[i]
+    return y
+
+
+def arithmetic_floor(kernel_ns: float) -> None:
+    """Print the hot loop's operation and byte counts, each op class's cost measured here
+    (L1-resident loops the compiler vectorises like the kernel's, CPU time), the floor they
+    set and how far the kernel's ``kernel_ns`` is above it."""
+    x, y = np.linspace(1.0, 2.0, 2048), np.empty(2048)
+    rounds = 20000
+
+    def ns_per_lane(fn, ops):
+        fn(x, y, 1)
+        best = np.inf
+        for _ in range(3):
+            t0 = time.process_time()
+            fn(x, y, rounds)
+            best = min(best, time.process_time() - t0)
+        return best / (rounds * x.size * ops) * 1e9
+
+    op_ns = ns_per_lane(_lane_ops, 8)
+    div_ns = ns_per_lane(_lane_divs, 1)
+    other = sum(v for k, v in HOT_LOOP_OPS.items() if k != "divide")
+    div_floor = HOT_LOOP_OPS["divide"] * div_ns
+    op_floor = other * op_ns
+    floor = max(div_floor, op_floor)  # the divider is a unit of its own: they overlap
+    print("hot loop per driver-step (counted from the source): "
+          + ", ".join(f"{v} {k}" for k, v in HOT_LOOP_OPS.items())
+          + "; bytes " + ", ".join(f"{v} {k}" for k, v in HOT_LOOP_BYTES.items())
+          + " (main memory < 1)")
+    print(f"  measured here: {op_ns:.3f} ns per vectorised add/mul, {div_ns:.3f} ns per "
+          f"vectorised division -> floor {floor:.2f} ns (divisions {div_floor:.2f}, the other "
+          f"{other} ops {op_floor:.2f}); the kernel's {kernel_ns:.2f} ns is "
+          f"{kernel_ns / floor:.1f}x the floor")
 
 
 if __name__ == "__main__":
