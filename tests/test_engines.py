@@ -256,6 +256,31 @@ def test_fast_is_bit_exact(runs, name, step_s):
         np.testing.assert_array_equal(getattr(got, key), getattr(ref, key), err_msg=key)
 
 
+@pytest.mark.parametrize("name, step_s, delta", [("udds", 0.1, 4.0), ("udds", 1.0, 4.0),
+                                                  ("hard_brake", 0.1, 4.0), ("udds", 0.1, 2.5),
+                                                  ("udds", 1.0, 2.5)])
+def test_fast_is_bit_exact_in_every_lane_of_a_block(runs, drivers, name, step_s, delta):
+    """The kernel sweeps drivers in blocks of 64 (one bit each in a mask of the drivers to
+    recompute): 150 drivers, the SUMO-checked ones repeated in a shuffled order, so each sits
+    in many lanes of full and partial blocks, give each the rows it has in the SUMO-checked
+    run, and the streamed summary agrees. With delta = 2.5 every driver is recomputed in
+    every step (the sweep's x**4 is not the IDM's term then), so a lane the mask missed would
+    show."""
+    config = EngineConfig(step_s=step_s, delta=delta)
+    trace, ref, got = runs(name, step_s, config)
+    np.testing.assert_array_equal(got.speed_m_s, ref.speed_m_s)
+    order = np.random.default_rng(64).permutation(np.resize(np.arange(len(drivers)), 150))
+    many = drivers.subset(order)
+    wide = fast.simulate(trace, many, config)
+    for key in ("speed_m_s", "position_m", "accel_m_s2", "min_gap_m", "emergency_brakings",
+                "collisions"):
+        np.testing.assert_array_equal(getattr(wide, key), getattr(got, key)[order], err_msg=key)
+    summary = fast.simulate_reduce(trace, many, config)
+    np.testing.assert_array_equal(summary.final_speed_m_s, got.speed_m_s[order, -1])
+    np.testing.assert_array_equal(summary.emergency_brakings, got.emergency_brakings[order])
+    np.testing.assert_array_equal(summary.min_gap_m, got.min_gap_m[order])
+
+
 def test_hard_braking_reaches_the_emergency_limit(runs):
     """The case exercises finalizeSpeed's emergency bound in both engines."""
     for step_s in STEPS_S:
