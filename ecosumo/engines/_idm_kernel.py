@@ -38,10 +38,9 @@ NUMERICAL_EPS = 0.001
 #: arithmetic wraps). 64 rather than 32: 0.5 ns less per driver-step at 100, 1000 and 10000
 #: drivers (fewer loop entries, each paying the vectorised loop's overlap checks).
 DRIVER_BLOCK = 64
-# Rows of advance's per-block arrays: the drivers' constants, their float and int state.
+# Rows of advance's per-block arrays: the drivers' constants and their state.
 _A, _TAU, _S0, _TSAB, _GUARD, _COMF, _EMER, _DROP, _N_CONST = range(9)
-_V, _X, _MINGAP, _N_STATE_F = range(4)
-_HIT, _COL, _BRK, _WAS, _N_STATE_I = range(5)
+_V, _X, _MINGAP, _HIT, _COL, _BRK, _WAS, _N_STATE_F = range(8)
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
@@ -251,16 +250,15 @@ def advance(a, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, free_g
     exact = np.int64(always_exact)
     # Per-block copies of the drivers' constants and of their state, indexed by the block's
     # own j (indexing the [N] arrays by i0 + j made numba's wraparound check turn every load
-    # into a gather), as rows of a few 2-D arrays (the compiler checks every pair of arrays
+    # into a gather), as rows of three 2-D arrays (the compiler checks every pair of arrays
     # a vectorised loop writes and reads for overlap, at each entry of the loop: with one
     # array per field these checks cost more than the loop); the state twice, this row's
-    # (cf, ci) and the next (nf, ni), swapped per step. Flags are int64 0/1, as wide as the
-    # doubles, so the loops that mix them vectorise.
+    # (cf) and the next (nf), swapped per step. The collision and braking flags and counts
+    # are floats in the same rows (0.0/1.0 and whole numbers, exact far beyond any run's
+    # steps): one array fewer to check, 0.2-0.4 ns per driver-step less than int64 rows.
     cst = np.zeros((_N_CONST, DRIVER_BLOCK))
     cst[_DROP] = -np.inf
     cf, nf = np.zeros((_N_STATE_F, DRIVER_BLOCK)), np.zeros((_N_STATE_F, DRIVER_BLOCK))
-    ci = np.zeros((_N_STATE_I, DRIVER_BLOCK), dtype=np.int64)
-    ni = np.zeros((_N_STATE_I, DRIVER_BLOCK), dtype=np.int64)
     work = np.zeros((2, DRIVER_BLOCK))  # the sub-steps' speed and gap (iters > 1)
     doubt = np.zeros(DRIVER_BLOCK, dtype=np.int64)
     for i0 in range(0, n, DRIVER_BLOCK):
@@ -276,13 +274,13 @@ def advance(a, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, free_g
             cst[_EMER, j] = emergency_decel[i]
             cf[_V, j] = speed[i]
             cf[_X, j] = pos[i]
-            ci[_HIT, j] = colliding[i]
-            ci[_COL, j] = collisions[i]
+            cf[_HIT, j] = colliding[i]
+            cf[_COL, j] = collisions[i]
             if derive:
                 cst[_DROP, j] = brake_drop[i]
                 cf[_MINGAP, j] = min_bumper_gap[i]
-                ci[_BRK, j] = brakings[i]
-                ci[_WAS, j] = was_braking[i]
+                cf[_BRK, j] = brakings[i]
+                cf[_WAS, j] = was_braking[i]
         for k in range(k_begin, k_end):
             vl = leader_speed[k - 1]
             back = leader_back[k - 1]
@@ -300,7 +298,7 @@ def advance(a, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, free_g
                     flag = (exact | np.int64(unsure) | free_may_bind
                             | np.int64(g > cst[_GUARD, j]) | np.int64(v > lane_max))
                     mask |= flag << j
-                    _move(j, nw, cst, cf, ci, nf, ni, max_speed, lane_max, dt, eps_speed,
+                    _move(j, nw, cst, cf, nf, max_speed, lane_max, dt, eps_speed,
                           back_now, gap_now, pos_offset)
             else:  # the same with the sub-steps in loops of their own
                 for j in range(m):
@@ -319,7 +317,7 @@ def advance(a, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, free_g
                         doubt[j] |= np.int64(unsure)
                 for j in range(m):
                     mask |= doubt[j] << j
-                    _move(j, work[0, j], cst, cf, ci, nf, ni, max_speed, lane_max, dt,
+                    _move(j, work[0, j], cst, cf, nf, max_speed, lane_max, dt,
                           eps_speed, back_now, gap_now, pos_offset)
             while mask != 0:  # the few drivers the sweep could not decide, from this row
                 j = trailing_zeros(mask)
@@ -334,10 +332,9 @@ def advance(a, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, free_g
                     nw = min(nw, arrival_free_speed(v, dist, lane_max, cst[_A, j],
                                                     cst[_TAU, j], cst[_TSAB, j], delta, dt,
                                                     iters))
-                _move(j, nw, cst, cf, ci, nf, ni, max_speed, lane_max, dt, eps_speed, back_now,
+                _move(j, nw, cst, cf, nf, max_speed, lane_max, dt, eps_speed, back_now,
                       gap_now, pos_offset)
             cf, nf = nf, cf
-            ci, ni = ni, ci
             if keep:
                 c = k - k_begin + col0
                 for j in range(m):
@@ -347,35 +344,35 @@ def advance(a, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, free_g
             i = i0 + j
             speed[i] = cf[_V, j]
             pos[i] = cf[_X, j]
-            colliding[i] = ci[_HIT, j] != 0
-            collisions[i] = ci[_COL, j]
+            colliding[i] = cf[_HIT, j] != 0
+            collisions[i] = np.int64(cf[_COL, j])
             if derive:
                 min_bumper_gap[i] = cf[_MINGAP, j]
-                brakings[i] = ci[_BRK, j]
-                was_braking[i] = ci[_WAS, j] != 0
+                brakings[i] = np.int64(cf[_BRK, j])
+                was_braking[i] = cf[_WAS, j] != 0
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _move(j, v_follow, cst, cf, ci, nf, ni, max_speed, lane_max, dt, eps_speed, back_now,
+def _move(j, v_follow, cst, cf, nf, max_speed, lane_max, dt, eps_speed, back_now,
           gap_now, pos_offset):
     """finalizeSpeed, executeMove and the collision check of block driver j, and derive's
     braking and gap updates (harmless when not derived: their results are then not read),
-    from this row's state (cf, ci) into the next row's (nf, ni)."""
+    from this row's state (cf) into the next row's (nf)."""
     v = cf[_V, j]
     v_next = finalize_speed(v, v_follow, cst[_A, j], cst[_EMER, j], cst[_COMF, j], max_speed,
                             lane_max, dt, eps_speed)
     x_next = cf[_X, j] + v_next * dt
     nf[_V, j] = v_next
     nf[_X, j] = x_next
-    hit = np.int64(back_now - x_next < -NUMERICAL_EPS)
-    ni[_COL, j] = ci[_COL, j] + (hit & (ci[_HIT, j] ^ 1))
-    ni[_HIT, j] = hit
+    hit = 1.0 if back_now - x_next < -NUMERICAL_EPS else 0.0
+    nf[_COL, j] = cf[_COL, j] + (hit if cf[_HIT, j] == 0.0 else 0.0)
+    nf[_HIT, j] = hit
     g = gap_now - (x_next - pos_offset)
     lo = cf[_MINGAP, j]
     nf[_MINGAP, j] = g if g < lo else lo
-    now = np.int64(v_next - v <= cst[_DROP, j])
-    ni[_BRK, j] = ci[_BRK, j] + (now & (ci[_WAS, j] ^ 1))
-    ni[_WAS, j] = now
+    now = 1.0 if v_next - v <= cst[_DROP, j] else 0.0
+    nf[_BRK, j] = cf[_BRK, j] + (now if cf[_WAS, j] == 0.0 else 0.0)
+    nf[_WAS, j] = now
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
