@@ -189,7 +189,7 @@ def kernel_breakdown(trace: Trace, config: EngineConfig, n: int, repeat: int) ->
 #: one sub-step with derive), counted from the source: IEEE divisions (``v (v - vL) / 2sqrt(ab)``,
 #: ``v / vDes`` for the pow, ``s^2 / g^2``, finalizeSpeed's ``(vMax - v) / dt * dt``); other
 #: floating-point arithmetic (add, subtract, multiply, FMA: 11 of them the certified pow's
-#: error-free products); min/max/selects; compares, bit operations and integer updates.
+#: error-free products); min/max/selects; compares, bit operations and the counters' updates.
 HOT_LOOP_OPS = {"divide": 4, "add/mul/fma": 43, "min/max/select": 18, "compare/logic": 46}
 #: Bytes per driver-step that loop moves: 15 doubles loaded (8 constants, 7 state), 7 stored,
 #: all in L1 (a block's state stays there through a chunk); main memory sees the [N] arrays

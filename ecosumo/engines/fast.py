@@ -25,11 +25,11 @@ interaction term is then at least 100 times smaller than the leader's, so it is 
 beyond that gap or when the leader is faster (both in the test's drive-away leader).
 
 Cost on one core of this 2-core VM (``benchmarks/bench_engines.py``, UDDS, 1,000 drivers, CPU
-time at load ~4): without a reducer, the streamed engine, 5.2-7.5 ns per driver-step at step
-0.1 s and 19 ns at 1 s (four IDM sub-steps): the step and the per-driver summary (brakings,
-minimum gap) are one pass that writes no chunk, 300-440 times less than the quiet machine's
-SUMO engine (issue 22: >= 250x; docs/statistics.md counts the operations and the floor they
-set, ~2.9 ns). With a reducer the chunk is written and derived in a second pass (9.0 and 27
+time at load 2.4-4.6): without a reducer, the streamed engine, 5.0-7.5 ns per driver-step at
+step 0.1 s and 17-19 ns at 1 s (four IDM sub-steps): the step and the per-driver summary
+(brakings, minimum gap) are one pass that writes no chunk, 300-460 times less than the quiet
+machine's SUMO engine (issue 22: >= 250x; docs/statistics.md counts the operations and the
+floor they set, ~3 ns). With a reducer the chunk is written and derived in a second pass (9.0 and 27
 ns with a reducer that does nothing; deriving inside the step while writing four arrays was
 slower). :func:`simulate` costs more for its [N, K] arrays (18-20 ns in wall time in that run,
 60-120 ns in earlier ones: fresh memory is slow to touch in this VM). The kernel releases the
