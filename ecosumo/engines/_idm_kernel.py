@@ -230,11 +230,11 @@ def advance(a, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, free_g
 
     Each step sweeps a block of drivers in branch-free loops the compiler vectorises (IDM
     sub-steps with :func:`ecosumo._intrinsics.pow_int_candidates`, finalizeSpeed, the collision
-    and derive updates), into a second copy of the block's state; drivers whose pow could not
-    be certified, or for whom the arrival bound might bind, are then recomputed from the first
-    copy exactly (:func:`idm_speed` with :func:`free_road_term`, :func:`arrival_free_speed`),
-    found by a bit mask. At one sub-step (``iters == 1``, steps up to 0.25 s) the whole step is
-    one loop over the block.
+    and derive updates), into a second copy of the block's state; drivers whose pow term the
+    sweep could not decide, or for whom the arrival bound might bind, are then recomputed from
+    the first copy exactly (:func:`idm_speed` with :func:`free_road_term`,
+    :func:`arrival_free_speed`), found by a bit mask. At one sub-step (``iters == 1``: steps
+    below 1.5 IDM steppings, 0.375 s by default) the whole step is one loop over the block.
     """
     n = a.size
     keep = out_speed.shape[1] > 0
