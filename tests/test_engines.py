@@ -256,6 +256,31 @@ def test_fast_is_bit_exact(runs, name, step_s):
         np.testing.assert_array_equal(getattr(got, key), getattr(ref, key), err_msg=key)
 
 
+@pytest.mark.parametrize("name, step_s, delta", [("udds", 0.1, 4.0), ("udds", 1.0, 4.0),
+                                                  ("hard_brake", 0.1, 4.0), ("udds", 0.1, 2.5),
+                                                  ("udds", 1.0, 2.5)])
+def test_fast_is_bit_exact_in_every_lane_of_a_block(runs, drivers, name, step_s, delta):
+    """The kernel sweeps drivers in blocks of 64 (one bit each in a mask of the drivers to
+    recompute): 150 drivers, the SUMO-checked ones repeated in a shuffled order, so each sits
+    in many lanes of full and partial blocks, give each the rows it has in the SUMO-checked
+    run, and the streamed summary agrees. With delta = 2.5 every driver is recomputed in
+    every step (the sweep's x**4 is not the IDM's term then), so a lane the mask missed would
+    show."""
+    config = EngineConfig(step_s=step_s, delta=delta)
+    trace, ref, got = runs(name, step_s, config)
+    np.testing.assert_array_equal(got.speed_m_s, ref.speed_m_s)
+    order = np.random.default_rng(64).permutation(np.resize(np.arange(len(drivers)), 150))
+    many = drivers.subset(order)
+    wide = fast.simulate(trace, many, config)
+    for key in ("speed_m_s", "position_m", "accel_m_s2", "min_gap_m", "emergency_brakings",
+                "collisions"):
+        np.testing.assert_array_equal(getattr(wide, key), getattr(got, key)[order], err_msg=key)
+    summary = fast.simulate_reduce(trace, many, config)
+    np.testing.assert_array_equal(summary.final_speed_m_s, got.speed_m_s[order, -1])
+    np.testing.assert_array_equal(summary.emergency_brakings, got.emergency_brakings[order])
+    np.testing.assert_array_equal(summary.min_gap_m, got.min_gap_m[order])
+
+
 def test_hard_braking_reaches_the_emergency_limit(runs):
     """The case exercises finalizeSpeed's emergency bound in both engines."""
     for step_s in STEPS_S:
@@ -345,3 +370,20 @@ def test_fast_rejects_bad_input(drivers):
         fast.simulate(trace, drivers.subset(slice(0, 0)), EngineConfig(step_s=1.0))
     with pytest.raises(EcosumoError, match="chunk_steps"):
         fast.simulate_reduce(trace, drivers, EngineConfig(step_s=1.0), chunk_steps=0)
+
+
+def test_braking_threshold_decides_as_the_division_does():
+    """The streamed step tests ``dv <= division_thresholds(limit, dt)`` where derive_chunk
+    tests ``dv / dt <= limit``: the same answer for every dv, checked at the threshold's
+    neighbouring floats (where a rounding could flip it) and on random speed changes."""
+    rng = np.random.default_rng(5)
+    limits = np.concatenate([-rng.uniform(1.0, 10.0, 500), [-7.499999, -9.0, 0.0, -0.0,
+                                                            np.inf, -np.inf, np.nan]])
+    for dt in (0.1, 1.0, 0.05, 0.3, 0.001):
+        drop = fast.kernel.division_thresholds(limits, dt)
+        ulps = np.arange(-40, 41)
+        for lim, d in zip(limits, drop):
+            dv = np.concatenate([d + ulps * np.spacing(d) if np.isfinite(d) else [d],
+                                 rng.uniform(-12.0, 1.0, 40) * dt, [np.nan, np.inf, -np.inf]])
+            with np.errstate(over="ignore"):  # the huge dv of limit -inf overflow to -inf
+                assert np.array_equal(dv / dt <= lim, dv <= d), (lim, dt)

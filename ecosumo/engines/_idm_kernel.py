@@ -26,13 +26,21 @@ from __future__ import annotations
 
 import numpy as np
 from numba import njit
+from numba.cpython.unsafe.numbers import trailing_zeros
 
-from ecosumo._intrinsics import pow_int_products, pow_libm
+from ecosumo._intrinsics import bits_float, float_bits, pow_int_candidates, pow_libm
 
 #: SUMO's NUMERICAL_EPS (src/utils/common/StdDefs.h) [m or m/s].
 NUMERICAL_EPS = 0.001
-#: Drivers advanced together through a time chunk (their state stays in L1 cache).
-DRIVER_BLOCK = 32
+#: Drivers advanced together through a time chunk (their state stays in L1 cache: 64
+#: drivers' constants, two copies of their state and the sub-steps' scratch are 13 KB). At
+#: most 64: advance's bit mask of the drivers to recompute is an int64 (bit 63 the sign; its
+#: arithmetic wraps). 64 rather than 32: 0.5 ns less per driver-step at 100, 1000 and 10000
+#: drivers (fewer loop entries, each paying the vectorised loop's overlap checks).
+DRIVER_BLOCK = 64
+# Rows of advance's per-block arrays: the drivers' constants and their state.
+_A, _TAU, _S0, _TSAB, _GUARD, _COMF, _EMER, _DROP, _N_CONST = range(9)
+_V, _X, _MINGAP, _HIT, _COL, _BRK, _WAS, _N_STATE_F = range(8)
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
@@ -80,6 +88,95 @@ def arrival_free_speed(speed, dist_to_arrival, lane_max, a, tau, two_sqrt_ab, de
     return max(NUMERICAL_EPS, v)
 
 
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def idm_substep(nw, g, vl, tau, two_sqrt_ab, s0, a, desired, dt, inv_iters, iters,
+                pow2_iters):
+    """One sub-step of :func:`idm_speed` with ``respect_min_gap``, branch-free, and the pow
+    from :func:`ecosumo._intrinsics.pow_int_candidates`: ``(speed, gap, doubtful)``. Where
+    ``doubtful`` is False these are :func:`idm_speed`'s values, bit for bit (``1 - pow`` is
+    all the IDM uses of the pow, so a pow between two candidates with the same ``1 - p`` is
+    decided too: of the UDDS driver-steps at 0.1 s, 2.7 % are not certain, 0.08 % not
+    decided); ``x / iters`` is ``x * inv_iters`` when iters is a power of two (the same
+    bits)."""
+    s = nw * tau + nw * (nw - vl) / two_sqrt_ab
+    s = (s if s > 0.0 else 0.0) + s0
+    g = g if g > NUMERICAL_EPS else NUMERICAL_EPS
+    p4, other, certain, bracketed = pow_int_candidates(nw / desired, 4.0)
+    free = 1.0 - p4
+    # pow's result is p4 or other where bracketed: if both give the same 1 - p4, so does pow
+    unsure = ~certain & ~(bracketed & (free == 1.0 - other))
+    acc = a * (free - (s * s) / (g * g))
+    if pow2_iters:
+        nw = nw + acc * dt * inv_iters
+    else:
+        nw = nw + acc * dt / iters
+    nw = nw if nw > 0.0 else 0.0
+    if pow2_iters:
+        shrink = (nw - vl) * dt * inv_iters
+    else:
+        shrink = (nw - vl) * dt / iters
+    return nw, g - (shrink if shrink > 0.0 else 0.0), unsure
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def division_thresholds(limit, divisor):
+    """Per value of ``limit`` [N], the largest float d with ``d / divisor <= limit`` (IEEE
+    division), for ``divisor`` > 0. ``d / divisor`` is monotone in d, so for every float x,
+    ``x / divisor <= limit`` exactly when ``x <= threshold`` (NaN compares false on both
+    sides): one comparison replaces a division in the step (derive's braking test). Found by
+    bisection over the floats in their order (at most 64 halvings)."""
+    out = np.empty(limit.size)
+    for i in range(limit.size):
+        lim = limit[i]
+        if not lim == lim or lim == np.inf:  # NaN: never true; inf: true but for NaN
+            out[i] = lim
+            continue
+        lo, hi = _order_key(-np.inf), _order_key(np.inf)  # lo passes, hi fails
+        while lo + 1 < hi:
+            mid = (lo >> 1) + (hi >> 1) + (lo & hi & 1)  # the floor of the mean, no overflow
+            if _key_float(mid) / divisor <= lim:
+                lo = mid
+            else:
+                hi = mid
+        out[i] = _key_float(lo)
+    return out
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _order_key(x):
+    """An int64 that orders as the float ``x`` does (-0.0 just below +0.0), NaN aside."""
+    b = float_bits(x)
+    return b ^ ((b >> 63) & 0x7FFFFFFFFFFFFFFF)
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _key_float(key):
+    """The float of :func:`_order_key` ``key`` (the mapping is its own inverse)."""
+    return bits_float(key ^ ((key >> 63) & 0x7FFFFFFFFFFFFFFF))
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def finalize_speed(v, v_follow, a, emergency_decel, comfort_decel, max_speed, lane_max, dt,
+                   eps_speed):
+    """SUMO's ``MSCFModel::finalizeSpeed`` and executeMove's speed clamp: the next speed from
+    the current ``v`` and the follower term ``v_follow``, branch-free (selects only)."""
+    max_next = v + a * dt
+    max_next = max_next if max_next < max_speed else max_speed
+    v_pos = max_next if max_next < lane_max else lane_max
+    v_pos = v_pos if v_pos < v_follow else v_follow
+    v_min_em = v - emergency_decel * dt
+    v_min_em = v_min_em if v_min_em > 0.0 else 0.0
+    v_min_comf = v - comfort_decel * dt
+    v_min_comf = v_min_comf if v_min_comf > 0.0 else 0.0
+    lo = v_pos if v_pos > v_min_em else v_min_em
+    v_min = v_min_comf if v_min_comf < lo else lo
+    v_max = v + (lane_max - v) / dt * dt
+    v_max = v_max if v_max < max_next else max_next
+    v_max = v_max if v_max < v_pos else v_pos
+    v_next = v_max if v_max > v_min else v_min
+    return 0.0 if abs(v_next) < eps_speed else v_next
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def leader_lane_motion(schedule_m_s, depart_pos_m, dt):
     """The leader's speed and lane position per row as SUMO moves it (speedMode 0, Euler)."""
@@ -102,8 +199,7 @@ def leader_lane_motion(schedule_m_s, depart_pos_m, dt):
 def advance(a, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, free_gap_guard,
             max_speed, lane_max, lane_end, delta, dt, iters, leader_speed, leader_back,
             k_begin, k_end, speed, pos, colliding, collisions, out_speed, out_pos, pos_offset,
-            col0, derive, derive_dt, leader_gap_pos, limit, brakings, min_bumper_gap,
-            was_braking):
+            col0, derive, leader_gap_pos, brake_drop, brakings, min_bumper_gap, was_braking):
     """Advance every follower from row ``k_begin - 1`` to row ``k_end - 1``.
 
     Parameters (SI units; per-driver arrays [N])
@@ -125,23 +221,25 @@ def advance(a, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, free_g
         goes to column ``k - k_begin + col0``; positions are written minus ``pos_offset``.
     derive : also do :func:`derive_chunk`'s work in the same pass, on the values just computed
         (issue 22: the streamed engine without a reducer then writes no chunk at all), for
-        rows after the first of the run: acceleration ``(v[k] - v[k-1]) / derive_dt`` (the
-        configured step, as ``derive_chunk`` is given), gap
-        ``leader_gap_pos[k] - (pos - pos_offset)``, a braking where ``accel <= limit`` begins
-        (``was_braking`` [N] bool, updated), ``brakings`` and ``min_bumper_gap`` [N]
-        accumulated. The same operations as :func:`derive_chunk`, so the same bits.
+        rows after the first of the run: gap ``leader_gap_pos[k] - (pos - pos_offset)``, a
+        braking where ``(v[k] - v[k-1]) / dt <= limit`` begins (``was_braking`` [N] bool,
+        updated), ``brakings`` and ``min_bumper_gap`` [N] accumulated. The braking test is
+        ``v[k] - v[k-1] <= brake_drop`` with ``brake_drop = division_thresholds(limit, dt)``
+        [N]: the same outcome as :func:`derive_chunk`'s division, for every value.
     leader_gap_pos : [K] the leader's back in the output frame, ``leader_pos - length``.
 
     Each step sweeps a block of drivers in branch-free loops the compiler vectorises (IDM
-    sub-steps with :func:`ecosumo._intrinsics.pow_int_products`); drivers whose pow could not be
-    certified, or for whom the arrival bound might bind, are then recomputed exactly
-    (:func:`idm_speed` with :func:`free_road_term`, :func:`arrival_free_speed`).
+    sub-steps with :func:`ecosumo._intrinsics.pow_int_candidates`, finalizeSpeed, the collision
+    and derive updates), into a second copy of the block's state; drivers whose pow term the
+    sweep could not decide, or for whom the arrival bound might bind, are then recomputed from
+    the first copy exactly (:func:`idm_speed` with :func:`free_road_term`,
+    :func:`arrival_free_speed`), found by a bit mask. At one sub-step (``iters == 1``: steps
+    below 1.5 IDM steppings, 0.375 s by default) the whole step is one loop over the block.
     """
     n = a.size
     keep = out_speed.shape[1] > 0
     eps_speed = 0.1 * NUMERICAL_EPS * dt
     desired = max(NUMERICAL_EPS, lane_max)
-    # x / iters == x * (1 / iters) exactly when iters is a power of two (1, 2, 4, ...).
     inv_iters = 1.0 / iters
     pow2_iters = (iters & (iters - 1)) == 0
     always_exact = delta != 4.0
@@ -149,99 +247,132 @@ def advance(a, tau, min_gap, two_sqrt_ab, comfort_decel, emergency_decel, free_g
         # The arrival bound's speed map is monotone only for moderate a*dt/iters.
         if not a[i] * dt / iters * 4.0 / lane_max < 0.5:
             always_exact = True
-    new = np.empty(DRIVER_BLOCK)
-    gap = np.empty(DRIVER_BLOCK)
-    uncertain = np.zeros(DRIVER_BLOCK, dtype=np.bool_)
-    free_check = np.zeros(DRIVER_BLOCK, dtype=np.bool_)
+    exact = np.int64(always_exact)
+    # Per-block copies of the drivers' constants and of their state, indexed by the block's
+    # own j (indexing the [N] arrays by i0 + j made numba's wraparound check turn every load
+    # into a gather), as rows of three 2-D arrays (the compiler checks every pair of arrays
+    # a vectorised loop writes and reads for overlap, at each entry of the loop: with one
+    # array per field these checks cost more than the loop); the state twice, this row's
+    # (cf) and the next (nf), swapped per step. The collision and braking flags and counts
+    # are floats in the same rows (0.0/1.0 and whole numbers, exact far beyond any run's
+    # steps): one array fewer to check, 0.2-0.4 ns per driver-step less than int64 rows.
+    cst = np.zeros((_N_CONST, DRIVER_BLOCK))
+    cst[_DROP] = -np.inf
+    cf, nf = np.zeros((_N_STATE_F, DRIVER_BLOCK)), np.zeros((_N_STATE_F, DRIVER_BLOCK))
+    work = np.zeros((2, DRIVER_BLOCK))  # the sub-steps' speed and gap (iters > 1)
+    doubt = np.zeros(DRIVER_BLOCK, dtype=np.int64)
     for i0 in range(0, n, DRIVER_BLOCK):
         m = min(DRIVER_BLOCK, n - i0)
+        for j in range(m):
+            i = i0 + j
+            cst[_A, j] = a[i]
+            cst[_TAU, j] = tau[i]
+            cst[_S0, j] = min_gap[i]
+            cst[_TSAB, j] = two_sqrt_ab[i]
+            cst[_GUARD, j] = free_gap_guard[i]
+            cst[_COMF, j] = comfort_decel[i]
+            cst[_EMER, j] = emergency_decel[i]
+            cf[_V, j] = speed[i]
+            cf[_X, j] = pos[i]
+            cf[_HIT, j] = colliding[i]
+            cf[_COL, j] = collisions[i]
+            if derive:
+                cst[_DROP, j] = brake_drop[i]
+                cf[_MINGAP, j] = min_bumper_gap[i]
+                cf[_BRK, j] = brakings[i]
+                cf[_WAS, j] = was_braking[i]
         for k in range(k_begin, k_end):
             vl = leader_speed[k - 1]
             back = leader_back[k - 1]
             back_now = leader_back[k]
-            free_may_bind = always_exact or vl > lane_max
-            # planMove, follower term (MSCFModel_IDM::_v), vectorised over the block.
-            for j in range(m):
-                i = i0 + j
-                g = (back - pos[i] - min_gap[i]) + min_gap[i]
-                new[j] = speed[i]
-                gap[j] = g
-                uncertain[j] = always_exact
-                free_check[j] = free_may_bind | (g > free_gap_guard[i]) | (speed[i] > lane_max)
-            for _ in range(iters):
+            gap_now = leader_gap_pos[k] if derive else 0.0
+            free_may_bind = np.int64(always_exact or vl > lane_max)
+            mask = np.int64(0)  # bit j: driver j is recomputed exactly
+            if iters == 1:  # planMove, finalizeSpeed, executeMove, collision and derive
                 for j in range(m):
-                    i = i0 + j
-                    nw = new[j]
-                    s = nw * tau[i] + nw * (nw - vl) / two_sqrt_ab[i]
-                    s = (s if s > 0.0 else 0.0) + min_gap[i]
-                    g = gap[j]
-                    g = g if g > NUMERICAL_EPS else NUMERICAL_EPS
-                    p4, unsure = pow_int_products(nw / desired, 4.0)
-                    acc = a[i] * (1.0 - p4 - (s * s) / (g * g))
-                    if pow2_iters:
-                        nw = nw + acc * dt * inv_iters
-                    else:
-                        nw = nw + acc * dt / iters
-                    nw = nw if nw > 0.0 else 0.0
-                    if pow2_iters:
-                        shrink = (nw - vl) * dt * inv_iters
-                    else:
-                        shrink = (nw - vl) * dt / iters
-                    gap[j] = g - (shrink if shrink > 0.0 else 0.0)
-                    new[j] = nw
-                    uncertain[j] = uncertain[j] | unsure
-            for j in range(m):
-                if uncertain[j] or free_check[j]:
-                    i = i0 + j
-                    v = speed[i]
-                    if uncertain[j]:
-                        new[j] = idm_speed(back - pos[i] - min_gap[i], v, vl, lane_max, a[i],
-                                           tau[i], min_gap[i], two_sqrt_ab[i], delta, dt, iters,
-                                           True)
-                    if free_check[j]:
-                        dist = lane_end - pos[i] - lane_max * dt
-                        v_free = arrival_free_speed(v, dist, lane_max, a[i], tau[i],
-                                                    two_sqrt_ab[i], delta, dt, iters)
-                        new[j] = min(new[j], v_free)
-            # finalizeSpeed, executeMove, collision check.
-            for j in range(m):
-                i = i0 + j
-                v = speed[i]
-                max_next = v + a[i] * dt
-                max_next = max_next if max_next < max_speed else max_speed
-                v_pos = max_next if max_next < lane_max else lane_max
-                v_pos = v_pos if v_pos < new[j] else new[j]
-                v_min_em = v - emergency_decel[i] * dt
-                v_min_em = v_min_em if v_min_em > 0.0 else 0.0
-                v_min_comf = v - comfort_decel[i] * dt
-                v_min_comf = v_min_comf if v_min_comf > 0.0 else 0.0
-                lo = v_pos if v_pos > v_min_em else v_min_em
-                v_min = v_min_comf if v_min_comf < lo else lo
-                v_max = v + (lane_max - v) / dt * dt
-                v_max = v_max if v_max < max_next else max_next
-                v_max = v_max if v_max < v_pos else v_pos
-                v_next = v_max if v_max > v_min else v_min
-                v_next = 0.0 if abs(v_next) < eps_speed else v_next
-                x = pos[i] + v_next * dt
-                speed[i] = v_next
-                pos[i] = x
-                hit = back_now - x < -NUMERICAL_EPS
-                collisions[i] += hit & ~colliding[i]
-                colliding[i] = hit
-                if derive:  # derive_chunk's operations on the values it would read back
-                    acc = (v_next - v) / derive_dt
-                    g = leader_gap_pos[k] - (x - pos_offset)
-                    lo = min_bumper_gap[i]
-                    min_bumper_gap[i] = g if g < lo else lo
-                    now = acc <= limit[i]
-                    brakings[i] += now & ~was_braking[i]
-                    was_braking[i] = now
+                    v = cf[_V, j]
+                    s0 = cst[_S0, j]
+                    g = (back - cf[_X, j] - s0) + s0
+                    nw, _, unsure = idm_substep(v, g, vl, cst[_TAU, j], cst[_TSAB, j], s0,
+                                                cst[_A, j], desired, dt, 1.0, 1, True)
+                    flag = (exact | np.int64(unsure) | free_may_bind
+                            | np.int64(g > cst[_GUARD, j]) | np.int64(v > lane_max))
+                    mask |= flag << j
+                    _move(j, nw, cst, cf, nf, max_speed, lane_max, dt, eps_speed,
+                          back_now, gap_now, pos_offset)
+            else:  # the same with the sub-steps in loops of their own
+                for j in range(m):
+                    g = (back - cf[_X, j] - cst[_S0, j]) + cst[_S0, j]
+                    work[0, j] = cf[_V, j]
+                    work[1, j] = g
+                    doubt[j] = (exact | free_may_bind | np.int64(g > cst[_GUARD, j])
+                                | np.int64(cf[_V, j] > lane_max))
+                for _ in range(iters):
+                    for j in range(m):
+                        nw, g, unsure = idm_substep(work[0, j], work[1, j], vl, cst[_TAU, j],
+                                                    cst[_TSAB, j], cst[_S0, j], cst[_A, j],
+                                                    desired, dt, inv_iters, iters, pow2_iters)
+                        work[0, j] = nw
+                        work[1, j] = g
+                        doubt[j] |= np.int64(unsure)
+                for j in range(m):
+                    mask |= doubt[j] << j
+                    _move(j, work[0, j], cst, cf, nf, max_speed, lane_max, dt,
+                          eps_speed, back_now, gap_now, pos_offset)
+            while mask != 0:  # the few drivers the sweep could not decide, from this row
+                j = trailing_zeros(mask)
+                mask &= mask - 1
+                v = cf[_V, j]
+                x = cf[_X, j]
+                s0 = cst[_S0, j]
+                nw = idm_speed(back - x - s0, v, vl, lane_max, cst[_A, j], cst[_TAU, j], s0,
+                               cst[_TSAB, j], delta, dt, iters, True)
+                if free_may_bind or (back - x - s0) + s0 > cst[_GUARD, j] or v > lane_max:
+                    dist = lane_end - x - lane_max * dt
+                    nw = min(nw, arrival_free_speed(v, dist, lane_max, cst[_A, j],
+                                                    cst[_TAU, j], cst[_TSAB, j], delta, dt,
+                                                    iters))
+                _move(j, nw, cst, cf, nf, max_speed, lane_max, dt, eps_speed, back_now,
+                      gap_now, pos_offset)
+            cf, nf = nf, cf
             if keep:
                 c = k - k_begin + col0
                 for j in range(m):
-                    i = i0 + j
-                    out_speed[i, c] = speed[i]
-                    out_pos[i, c] = pos[i] - pos_offset
+                    out_speed[i0 + j, c] = cf[_V, j]
+                    out_pos[i0 + j, c] = cf[_X, j] - pos_offset
+        for j in range(m):
+            i = i0 + j
+            speed[i] = cf[_V, j]
+            pos[i] = cf[_X, j]
+            colliding[i] = cf[_HIT, j] != 0
+            collisions[i] = np.int64(cf[_COL, j])
+            if derive:
+                min_bumper_gap[i] = cf[_MINGAP, j]
+                brakings[i] = np.int64(cf[_BRK, j])
+                was_braking[i] = cf[_WAS, j] != 0
+
+
+@njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _move(j, v_follow, cst, cf, nf, max_speed, lane_max, dt, eps_speed, back_now,
+          gap_now, pos_offset):
+    """finalizeSpeed, executeMove and the collision check of block driver j, and derive's
+    braking and gap updates (harmless when not derived: their results are then not read),
+    from this row's state (cf) into the next row's (nf)."""
+    v = cf[_V, j]
+    v_next = finalize_speed(v, v_follow, cst[_A, j], cst[_EMER, j], cst[_COMF, j], max_speed,
+                            lane_max, dt, eps_speed)
+    x_next = cf[_X, j] + v_next * dt
+    nf[_V, j] = v_next
+    nf[_X, j] = x_next
+    hit = 1.0 if back_now - x_next < -NUMERICAL_EPS else 0.0
+    nf[_COL, j] = cf[_COL, j] + (hit if cf[_HIT, j] == 0.0 else 0.0)
+    nf[_HIT, j] = hit
+    g = gap_now - (x_next - pos_offset)
+    lo = cf[_MINGAP, j]
+    nf[_MINGAP, j] = g if g < lo else lo
+    now = 1.0 if v_next - v <= cst[_DROP, j] else 0.0
+    nf[_BRK, j] = cf[_BRK, j] + (now if cf[_WAS, j] == 0.0 else 0.0)
+    nf[_WAS, j] = now
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
