@@ -31,6 +31,18 @@ def _die(_item) -> None:
     os.kill(os.getpid(), signal.SIGKILL)
 
 
+def _blas_threads(_item) -> list[tuple[str, int]]:
+    """The BLAS libraries a worker has loaded once numpy and scipy's LAPACK are imported, with
+    their thread counts (threadpoolctl asks each library itself)."""
+    import numpy as np
+    import scipy.linalg
+    from threadpoolctl import threadpool_info
+
+    scipy.linalg.cho_factor(np.eye(3))  # scipy's own OpenBLAS, loaded after the initializer ran
+    return [(i["internal_api"], i["num_threads"]) for i in threadpool_info()
+            if i["user_api"] == "blas"]
+
+
 def _children() -> set[int]:
     return {p.pid for p in multiprocessing.active_children()}
 
@@ -44,6 +56,16 @@ def test_one_pool_serves_every_stage_with_the_same_processes():
         assert _children() == started  # no process started (or ended) after the first stage
     assert os.getpid() not in first and len(started) == 2
     assert first | second | {figure} <= started
+
+
+def test_a_worker_runs_one_blas_thread():
+    """The pool runs one worker per core, so each worker's BLAS runs one thread (issue 22: the
+    default thread per core spun against the other workers): numpy's library, loaded before the
+    initializer, and scipy's, loaded after it."""
+    with WorkerPool(2) as pool:
+        libraries = pool.submit(_blas_threads, None).result()
+    assert libraries, "no BLAS library found in the worker"
+    assert all(threads == 1 for _, threads in libraries), libraries
 
 
 def test_a_worker_that_dies_is_an_error_not_a_hang():

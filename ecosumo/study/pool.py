@@ -38,6 +38,7 @@ def worker_init(parent_pid: int) -> None:
     this ran is noticed at once.
     """
     ignore_sigint()
+    one_blas_thread()
     if sys.platform.startswith("linux"):
         import ctypes  # Linux only: where prctl exists
 
@@ -57,6 +58,27 @@ def worker_init(parent_pid: int) -> None:
         os._exit(0)
 
     threading.Thread(target=watch, daemon=True, name="ecosumo-parent-watch").start()
+
+
+#: What OpenBLAS, MKL and OpenMP read when they are loaded: one thread each in a worker.
+BLAS_THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "OMP_NUM_THREADS")
+
+
+def one_blas_thread() -> None:
+    """One BLAS thread in a worker process: the pool already runs one worker per core.
+
+    With the default (one thread per core) every worker's numpy and scipy each start an OpenBLAS
+    thread per core, which spin after each call while the other workers hold the cores. On
+    paper.toml's fast study without its report, three alternating pairs on 2 cores: 34.8, 40.6,
+    35.4 CPU-s against 37.9, 40.0, 41.7 (wall 19.3, 22.0, 19.9 s against 20.7, 21.8, 22.6), the
+    same tables byte for byte (issue 22). The variables cover libraries loaded later (scipy's
+    own OpenBLAS), threadpoolctl the ones already loaded.
+    """
+    for name in BLAS_THREAD_VARIABLES:
+        os.environ[name] = "1"
+    from threadpoolctl import threadpool_limits  # loaded here only: a worker's first task
+
+    threadpool_limits(limits=1)
 
 
 def tree_cpu_s() -> float:
