@@ -246,10 +246,17 @@ def test_no_driver_kept_fails_the_run_and_says_why(tmp_path):
 
 @pytest.mark.slow
 def test_few_drivers_kept_is_a_warning_in_terminal_manifest_and_report(tmp_path, capsys):
-    """A 0.5 % travel-time tolerance keeps 2 of these 12 drivers (17 %, below the 50 % bar)."""
+    """A 0.5 % travel-time tolerance keeps 2 of these 12 drivers (17 %, below the 50 % bar).
+    One worker is one process for the report too (issue 22: it started a pool of its own)."""
+    calls = []
+
+    def report(out_dir, **how):
+        calls.append(how)
+        return write_report(out_dir, **how)
+
     out = run_study(load_scenario(scenario(tmp_path, drivers=12, excess=0.5)), tmp_path / "out",
-                    workers=1,
-                    progress=False, report=write_report)
+                    workers=1, progress=False, report=report)
+    assert calls == [{"pool": None, "workers": 1}]
     assert "warning: only 2 of 12 drivers (17%)" in capsys.readouterr().err
     m = manifest(out)
     assert m["status"] == "complete" and "only 2 of 12" in m["warnings"][0]

@@ -234,8 +234,10 @@ def run_study(scenario: Scenario, out_dir: str | os.PathLike, *, workers: int | 
         The report writer run at the end, once the run is complete (the CLI and
         :func:`ecosumo.run_study` pass :func:`ecosumo.report.html.write_report`; the study room
         sits below the report room, so it is handed in, not imported), called as
-        ``report(out_dir, pool=pool)``: ``pool`` is the study's
-        :class:`~ecosumo.study.pool.WorkerPool` for its figures, or None. None or False: no report.
+        ``report(out_dir, pool=pool, workers=n)``: ``pool`` is the study's
+        :class:`~ecosumo.study.pool.WorkerPool` for its figures, or None, and n the study's
+        local worker count (with no pool: the processes the report may use; 1 draws the figures
+        in this process). None or False: no report.
     scheduler : str, optional
         Address of a Dask scheduler to run the batches on.
     discard_existing : bool
@@ -435,7 +437,9 @@ def _stages(scenario, out_dir, manifest, tasks, todo, n_workers, pool, *, worker
     _write_json(out_dir / MANIFEST, manifest)
     if report:
         t2 = time.perf_counter()
-        report(out_dir, pool=pool)  # the figures drawn by the study's workers
+        # the figures drawn by the study's workers, or (no pool) in as many processes as the
+        # study was given: --workers 1 is one process for the report too
+        report(out_dir, pool=pool, workers=_worker_count(scenario, workers))
         manifest["timings_s"]["report"] = round(time.perf_counter() - t2, 3)
         cpu.mark("report")
         manifest["stage"] = "done"
