@@ -414,8 +414,8 @@ class _LeftBounds(Exception):
 #: whitened coordinates, where -Eq. (19) rises by about |g|^2 / 2, is below sqrt(2 x this).
 #: scipy's defaults (ftol 2.2e-9 relative, gtol 1e-5) ask for ~1e-6 and ~1e-10 here: far below
 #: what the data resolve (hyperparameters one standard error apart differ by ~0.5 in Eq. (19)).
-#: On paper.toml this halves the folds' evaluations (339 -> 178) and moves Table 5's CV R^2 and
-#: RMSE by at most 0.06 % of their 95 % interval widths (docs/statistics.md, issue 22). Not for
+#: On paper.toml this halves the folds' evaluations (339 -> 177) and moves Table 5's CV R^2 and
+#: RMSE by at most 0.1 % of their 95 % interval widths (docs/statistics.md, issue 22). Not for
 #: the full fits: along an ARD length scale the data leave open, a stop 1e-3 short of the optimum
 #: moved the quick study's test-set KL by 3.7 % of its interval width.
 LML_TOLERANCE = 1e-3

@@ -221,9 +221,9 @@ def _raw_delta_and_s1(x: np.ndarray, y: np.ndarray, resamples: int, conf_level: 
                 return None  # SALib would also draw its "step" resamples
             edges, _ = sd.check_specified_bininfo(bininfo=None, Xmin=xi.min(), Xmax=xi.max(),
                                                   paramname=str(i))
-            for mode in ("balanced", "raw"):
+            for mode in ("balanced", "raw"):  # "balanced" only for its draws: SALib's order
                 draws = [sd.obtain_resampled_subset(xi, n, mode, edges, str(i), min_class)
-                         for _ in range(resamples + 1)]
+                         for _ in range(resamples + 1)]  # kept: the "raw" ones
             d_hat = _delta_estimate(y[draws[0]], xi[draws[0]], m, grid)
             boot = 2.0 * d_hat - np.array([_delta_estimate(y[r], xi[r], m, grid)
                                            for r in draws[1:]])

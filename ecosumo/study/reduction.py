@@ -42,6 +42,8 @@ TRIP_END_RULES = ("below_speed", "at_rest")
 _MAX_EXACT_ROWS = 2**21
 #: Units of the top limb per unit of speed (fixed_point_sum's first scaling).
 _ENV_SCALE = 2.0 ** (ENV_FRAC_BITS - _LIMB_BITS * (_LIMBS - 1))
+_OUT_OF_RANGE = f"envelope values must be finite and below {ENV_MAX:g} in magnitude"
+_TOO_MANY_ROWS = "fixed_point_sum adds at most 2**21 values per column exactly"
 
 
 @dataclass(frozen=True)
@@ -161,11 +163,13 @@ class TripReducer:
             self.kept_speed[:, sl] = v[self.keep]
             self.kept_pos[:, sl] = x[self.keep]
         if self.envelope:
-            # fixed_point_sum's limbs and v.min/max(axis=0) in one pass over the chunk
-            if self.n > _MAX_EXACT_ROWS or not envelope_columns(
-                    v, _ENV_SCALE, ENV_MAX, chunk.start, self.v_min, self.v_max, self.v_sum,
-                    self.v_sq):
-                fixed_point_sum(v), fixed_point_sum(v * v)  # raises its ValueError
+            # fixed_point_sum's limbs and v.min/max(axis=0) in one pass over the chunk, with
+            # fixed_point_sum's refusals
+            if self.n > _MAX_EXACT_ROWS:
+                raise ValueError(_TOO_MANY_ROWS)
+            if not envelope_columns(v, _ENV_SCALE, ENV_MAX, chunk.start, self.v_min, self.v_max,
+                                    self.v_sum, self.v_sq):
+                raise ValueError(_OUT_OF_RANGE)
             self.sample_speed[:, sl], self.sample_pos[:, sl] = v[self.sample], x[self.sample]
             self.leader_speed[sl] = chunk.leader_speed_m_s
             self.leader_pos[sl] = chunk.leader_position_m
@@ -274,9 +278,9 @@ def fixed_point_sum(x: np.ndarray) -> np.ndarray:
     """
     t = np.asarray(x, dtype=float)
     if not np.all(np.abs(t) < ENV_MAX):  # also NaN
-        raise ValueError(f"envelope values must be finite and below {ENV_MAX:g} in magnitude")
+        raise ValueError(_OUT_OF_RANGE)
     if t.shape[0] > _MAX_EXACT_ROWS:
-        raise ValueError("fixed_point_sum adds at most 2**21 values per column exactly")
+        raise ValueError(_TOO_MANY_ROWS)
     t = t * _ENV_SCALE  # units of the top limb
     out = np.empty((_LIMBS,) + t.shape[1:], dtype=np.int64)
     for j in range(_LIMBS):
