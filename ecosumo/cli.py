@@ -9,6 +9,7 @@ Each command imports the rooms it uses when it runs (``# on use``): ``ecosumo --
 from __future__ import annotations
 
 import argparse
+import contextlib
 import dataclasses
 import json
 import sys
@@ -28,9 +29,8 @@ PRICE_HELP = ("with --routes: your price per kWh (an electric car) or per litre 
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
-    # on use (module docstring)
-    from ecosumo.report.html import write_report
-    from ecosumo.study.orchestrator import check_out, run_study
+    # on use (module docstring); the report room once the workers are starting (below)
+    from ecosumo.study.orchestrator import check_out, run_study, start_workers
     from ecosumo.study.scenario import load_scenario
 
     check_out(args.out)  # before the scenario's traces are read
@@ -46,12 +46,16 @@ def _cmd_run(args: argparse.Namespace) -> int:
         scenario = scenario.with_overrides(**given)
     except InputError as exc:
         raise exc.as_option(given) from None
-    try:
-        out = run_study(scenario, args.out, workers=args.workers, resume=args.resume,
-                        save_trajectories=args.save_trajectories, progress=not args.quiet,
-                        report=None if args.no_report else write_report,
-                        scheduler=args.scheduler,
-                        discard_existing=args.discard_existing)
+    try:  # the workers start (and import) while this process imports the report and plans
+        pool = start_workers(scenario, args.workers, scheduler=args.scheduler)
+        with pool or contextlib.nullcontext():
+            write_report = None
+            if not args.no_report:
+                from ecosumo.report.html import write_report
+            out = run_study(scenario, args.out, workers=args.workers, resume=args.resume,
+                            save_trajectories=args.save_trajectories, progress=not args.quiet,
+                            report=write_report, scheduler=args.scheduler,
+                            discard_existing=args.discard_existing, pool=pool)
     except InputError as exc:
         raise exc.as_option({"workers": args.workers}) from None
     print(f"results in {out}" + ("" if args.no_report else f"; report: {out / 'report.html'}"))

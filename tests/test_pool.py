@@ -43,6 +43,15 @@ def _blas_threads(_item) -> list[tuple[str, int]]:
             if i["user_api"] == "blas"]
 
 
+def _mark_prepared() -> None:
+    """A ``prepare`` for the pool: leaves a mark in the worker that ran it."""
+    os.environ["ECOSUMO_TEST_PREPARED_BY"] = str(os.getpid())
+
+
+def _prepared(_item) -> bool:
+    return os.environ.get("ECOSUMO_TEST_PREPARED_BY") == str(os.getpid())
+
+
 def _children() -> set[int]:
     return {p.pid for p in multiprocessing.active_children()}
 
@@ -56,6 +65,25 @@ def test_one_pool_serves_every_stage_with_the_same_processes():
         assert _children() == started  # no process started (or ended) after the first stage
     assert os.getpid() not in first and len(started) == 2
     assert first | second | {figure} <= started
+
+
+def test_a_started_pool_has_every_worker_prepared_before_its_first_task():
+    """``start=True`` (``ecosumo run``: the workers import while the main process reads the
+    scenario and imports the report): every worker exists at once, each ran ``prepare`` in its
+    own process, and the tasks then run on those same processes."""
+    before = _children()
+    with WorkerPool(2, prepare=_mark_prepared, start=True) as pool:
+        started = _children() - before  # before any task of the caller's was submitted
+        assert len(started) == 2
+        assert all(pool.map(_prepared, range(6)))
+        assert set(pool.map(_pid, range(6))) <= started
+
+
+def test_an_unstarted_pool_starts_its_workers_with_the_first_tasks():
+    before = _children()
+    with WorkerPool(2) as pool:
+        assert _children() == before
+        assert not any(pool.map(_prepared, range(2)))  # no prepare given: no mark
 
 
 def test_a_worker_runs_one_blas_thread():

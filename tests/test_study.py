@@ -13,7 +13,7 @@ import pandas as pd
 import pytest
 
 from ecosumo.study.scenario import load_scenario
-from ecosumo.study.orchestrator import run_study
+from ecosumo.study.orchestrator import run_study, start_workers
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -111,6 +111,32 @@ def test_same_results_for_one_and_two_workers_and_any_batching(tmp_path):
                   tmp_path / "b", workers=2, progress=False, report=False)
     da, db = (pd.read_parquet(p / "drivers.parquet") for p in (a, b))
     pd.testing.assert_frame_equal(da, db, check_exact=True)
+
+
+def test_a_study_on_workers_started_by_the_caller_is_the_same_study(tmp_path):
+    """``ecosumo run`` starts the workers before it imports the report (start_workers): the
+    study runs on those processes, starts none of its own, and its results are those of one
+    worker; nothing is started for one worker or a Dask scheduler, or for a refused count."""
+    import multiprocessing
+
+    from ecosumo.errors import InputError
+
+    sc = load_scenario(small_scenario(tmp_path, engine="fast", test=12))
+    one = run_study(sc, tmp_path / "one", workers=1, progress=False, report=False)
+    with start_workers(sc, 2) as pool:
+        started = {p.pid for p in multiprocessing.active_children()}
+        two = run_study(sc, tmp_path / "two", workers=2, progress=False, report=False, pool=pool)
+        assert {p.pid for p in multiprocessing.active_children()} == started
+    pd.testing.assert_frame_equal(pd.read_parquet(one / "drivers.parquet"),
+                                  pd.read_parquet(two / "drivers.parquet"), check_exact=True)
+    for table in sorted((one / "tables").glob("*.csv")):
+        assert table.read_bytes() == (two / "tables" / table.name).read_bytes(), table.name
+    assert start_workers(sc, 1) is None
+    assert start_workers(sc, 2, scheduler="tcp://127.0.0.1:8786") is None
+    before = multiprocessing.active_children()
+    with pytest.raises(InputError, match="workers"):
+        start_workers(sc, -1)
+    assert multiprocessing.active_children() == before
 
 
 @pytest.mark.slow

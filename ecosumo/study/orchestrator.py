@@ -201,10 +201,47 @@ def _worker_count(scenario: Scenario, workers: int | None) -> int:
     return n if n and n > 0 else (os.cpu_count() or 1)
 
 
+def _check_workers(scenario: Scenario, workers: int | None) -> None:
+    if workers is not None and workers < 0:
+        raise InputError("run_study(workers)", f"must be 0 (one per core) or more, got {workers}")
+    if workers is not None and workers > scenario.limits.max_workers:
+        raise InputError("run_study(workers)", f"{workers} is above the limit of "
+                         f"{scenario.limits.max_workers} processes",
+                         "use fewer, or raise [limits] max_workers")
+
+
+def prepare_worker() -> None:
+    """What a study's worker does as it starts, before its first batch: import this module (and
+    so the batches', statistics' and design's modules: unpickling this function does) and ready
+    numba's compiler (``study/_warm_kernel.py``). Together ~1.2 CPU-s that the first batch paid."""
+    from ecosumo.study._warm_kernel import one_more
+
+    one_more(1)
+
+
+def start_workers(scenario: Scenario, workers: int | None = None, *,
+                  scheduler: str | None = None) -> WorkerPool | None:
+    """The study's worker processes, started now: their process start and imports run while the
+    caller goes on (``ecosumo run`` imports the report meanwhile; issue 22). Pass the pool to
+    :func:`run_study` (``pool=``) and close it after (it is a context manager). None when the
+    study runs in this process (one worker) or on a Dask cluster (``scheduler``).
+
+    Raises
+    ------
+    InputError
+        ``workers`` below 0 or above ``[limits] max_workers``.
+    """
+    _check_workers(scenario, workers)
+    local = _worker_count(scenario, workers)
+    if local <= 1 or scheduler:
+        return None
+    return WorkerPool(local, prepare=prepare_worker, start=True)
+
+
 def run_study(scenario: Scenario, out_dir: str | os.PathLike, *, workers: int | None = None,
               resume: bool = False, save_trajectories: bool = False, progress: bool = True,
               report: Callable[[Path], object] | None = None, scheduler: str | None = None,
-              discard_existing: bool = False) -> Path:
+              discard_existing: bool = False, pool: WorkerPool | None = None) -> Path:
     """Run a scenario into ``out_dir`` (finished batches persist; ``resume`` continues).
 
     Batches run in ``workers`` local processes (default: the scenario's, else one per core), or
@@ -242,6 +279,9 @@ def run_study(scenario: Scenario, out_dir: str | os.PathLike, *, workers: int | 
         Address of a Dask scheduler to run the batches on.
     discard_existing : bool
         Replace an earlier run's results in ``out_dir``.
+    pool : WorkerPool, optional
+        The study's workers, already started (:func:`start_workers`, with the same
+        ``workers``); the caller closes it. None: the run starts its own when it needs one.
 
     Returns
     -------
@@ -251,12 +291,7 @@ def run_study(scenario: Scenario, out_dir: str | os.PathLike, *, workers: int | 
 
     out_dir = Path(out_dir)
     check_study_limits(str(scenario.path), scenario)  # again: --drivers etc. bypass the loader
-    if workers is not None and workers < 0:
-        raise InputError("run_study(workers)", f"must be 0 (one per core) or more, got {workers}")
-    if workers is not None and workers > scenario.limits.max_workers:
-        raise InputError("run_study(workers)", f"{workers} is above the limit of "
-                         f"{scenario.limits.max_workers} processes",
-                         "use fewer, or raise [limits] max_workers")
+    _check_workers(scenario, workers)
     check_out(out_dir)
     notes: list[str] = []
     with _created_for_the_run(out_dir), sigterm_as_interrupt(), results_lock(out_dir, notes):
@@ -275,7 +310,7 @@ def run_study(scenario: Scenario, out_dir: str | os.PathLike, *, workers: int | 
         try:
             _execute(scenario, out_dir, manifest, workers=workers,
                      save_trajectories=save_trajectories, progress=progress, report=report,
-                     scheduler=scheduler)
+                     scheduler=scheduler, pool=pool)
         except KeyboardInterrupt as exc:  # Ctrl-C, or SIGTERM (Terminated)
             sigterm = isinstance(exc, Terminated)
             by = "SIGTERM" if sigterm else "SIGINT (Ctrl-C)"
@@ -318,7 +353,7 @@ def run_study(scenario: Scenario, out_dir: str | os.PathLike, *, workers: int | 
 
 
 def _execute(scenario: Scenario, out_dir: Path, manifest: dict, *, workers, save_trajectories,
-             progress, report, scheduler) -> None:
+             progress, report, scheduler, pool=None) -> None:
     """Batches, collect, statistics, report; ``manifest["stage"]`` says where it is."""
     t0 = time.perf_counter()
     tasks = plan_batches(scenario, out_dir, save_trajectories=save_trajectories,
@@ -345,10 +380,12 @@ def _execute(scenario: Scenario, out_dir: Path, manifest: dict, *, workers, save
     # Sobol' design's jobs (they need nothing from the batches, so they queue behind them and
     # fill the workers a batch tail leaves idle), the statistics and the report's figures. A
     # pool per stage paid the process start and imports each time. One worker or Dask: none.
-    local = _worker_count(scenario, workers)
+    # The caller's (start_workers, already started), or the run's own.
     with contextlib.ExitStack() as stack:
-        pool = (stack.enter_context(WorkerPool(local)) if local > 1 and not scheduler
-                else None)
+        if pool is None and not scheduler:
+            pool = start_workers(scenario, workers)
+            if pool is not None:
+                stack.enter_context(pool)
         _stages(scenario, out_dir, manifest, tasks, todo, n_workers, pool, workers=workers,
                 progress=progress, report=report, scheduler=scheduler, t0=t0)
 

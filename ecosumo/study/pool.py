@@ -27,10 +27,11 @@ from pathlib import Path
 from ecosumo.errors import EcosumoError
 from ecosumo.study.integrity import ignore_sigint
 
-def worker_init(parent_pid: int) -> None:
-    """Pool initializer: leave Ctrl-C to the parent (``integrity.ignore_sigint``), and die with
+def worker_init(parent_pid: int, prepare: Callable[[], object] | None = None) -> None:
+    """Pool initializer: leave Ctrl-C to the parent (``integrity.ignore_sigint``), die with
     the parent (QA F-FLT-3: after ``kill -9`` of ``ecosumo`` its workers went on simulating,
-    then hung or printed BrokenPipeError tracebacks).
+    then hung or printed BrokenPipeError tracebacks), then ``prepare()`` when given (what the
+    pool's tasks will need, imported before the first task arrives: :class:`WorkerPool`).
 
     On Linux the kernel sends SIGKILL when the thread that started the worker ends
     (``prctl(PR_SET_PDEATHSIG)``; process_map's pools are started by the thread that iterates
@@ -39,6 +40,13 @@ def worker_init(parent_pid: int) -> None:
     """
     ignore_sigint()
     one_blas_thread()
+    _die_with(parent_pid)
+    if prepare is not None:
+        prepare()
+
+
+def _die_with(parent_pid: int) -> None:
+    """This process ends when the parent does (:func:`worker_init`)."""
     if sys.platform.startswith("linux"):
         import ctypes  # Linux only: where prctl exists
 
@@ -99,6 +107,10 @@ def tree_cpu_s() -> float:
     return total
 
 
+def _ready() -> None:
+    """The task that starts a worker (``WorkerPool(start=True)``): nothing to do."""
+
+
 def end_now(code: int) -> None:
     """End the process at once with exit status ``code``: kill the children left, flush stdout
     and stderr, ``os._exit``.
@@ -129,15 +141,26 @@ class WorkerPool:
     imported). ``map`` is :func:`process_map` on these workers; ``submit`` is the executor's
     (the report's figures). As a context manager: on an error, Ctrl-C or SIGTERM the workers
     are terminated at once; on a normal exit they finish and end.
+
+    ``prepare``, a picklable function of no arguments, runs once in each worker as it starts
+    (the study's: :func:`ecosumo.study.orchestrator.prepare_worker`); ``start`` starts every
+    worker at once instead of at the first tasks, so that process start and ``prepare`` run
+    while the caller still reads its inputs (issue 22: ``ecosumo run`` imports the report
+    meanwhile).
     """
 
-    def __init__(self, workers: int) -> None:
+    def __init__(self, workers: int, *, prepare: Callable[[], object] | None = None,
+                 start: bool = False) -> None:
         self.workers = max(1, int(workers))
         self._executor = ProcessPoolExecutor(self.workers,
                                              mp_context=multiprocessing.get_context("spawn"),
-                                             initializer=worker_init, initargs=(os.getpid(),))
+                                             initializer=worker_init,
+                                             initargs=(os.getpid(), prepare))
         # (no max_tasks_per_child: in Python 3.11 a worker killed while the executor replaces
         # another one is never noticed, and the run hangs - the very thing this module prevents)
+        if start:  # every worker now (the executor starts one per task submitted to it, until
+            for _ in range(self.workers):  # it has them all): their start and ``prepare`` run
+                self._executor.submit(_ready)  # beside what the caller does next
 
     def submit(self, fn: Callable, *args) -> Future:
         return self._executor.submit(fn, *args)
