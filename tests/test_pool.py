@@ -11,7 +11,7 @@ import time
 import pytest
 
 from ecosumo.errors import EcosumoError
-from ecosumo.study.pool import WorkerPool, process_map, tree_cpu_s
+from ecosumo.study.pool import Task, WorkerPool, process_map, tree_cpu_s
 
 
 def _pid(_item) -> int:
@@ -52,6 +52,11 @@ def _prepared(_item) -> bool:
     return os.environ.get("ECOSUMO_TEST_PREPARED_BY") == str(os.getpid())
 
 
+def _started_at(key) -> tuple:
+    time.sleep(0.05)
+    return key, time.monotonic()  # CLOCK_MONOTONIC: one clock for every process of the machine
+
+
 def _children() -> set[int]:
     return {p.pid for p in multiprocessing.active_children()}
 
@@ -84,6 +89,29 @@ def test_an_unstarted_pool_starts_its_workers_with_the_first_tasks():
     with WorkerPool(2) as pool:
         assert _children() == before
         assert not any(pool.map(_prepared, range(2)))  # no prepare given: no mark
+
+
+def test_schedule_runs_the_lowest_priority_first_and_the_tasks_each_result_adds():
+    """One worker: the waiting task of the lowest priority runs next, whenever it was added
+    (the statistics: GPR fits before the short rests, each fit added when its head ends)."""
+    def then(key, result):
+        assert result[0] == key
+        return [Task(0, "added by b", _started_at, "added by b")] if key == "b" else []
+
+    with WorkerPool(1) as pool:
+        done = pool.schedule([Task(p, k, _started_at, k) for p, k in ((3, "c"), (1, "a"),
+                                                                      (2, "b"))], then)
+    assert sorted(done, key=lambda k: done[k][1]) == ["a", "b", "added by b", "c"]
+
+
+def test_schedule_keeps_every_worker_busy_and_says_when_one_died():
+    with WorkerPool(2) as pool:
+        done = pool.schedule([Task(0, i, _pid, i) for i in range(6)], lambda k, r: [])
+        assert len(set(done.values())) == 2
+    with pytest.raises(EcosumoError, match="a worker process died during a statistic"):
+        with WorkerPool(2) as pool:
+            pool.schedule([Task(0, i, _die, i) for i in range(2)], lambda k, r: [],
+                          what="statistic")
 
 
 def test_a_worker_runs_one_blas_thread():

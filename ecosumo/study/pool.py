@@ -12,6 +12,8 @@ workers are terminated at once instead of finishing their tasks; workers die wit
 
 from __future__ import annotations
 
+import heapq
+import itertools
 import multiprocessing
 import os
 import resource
@@ -19,10 +21,11 @@ import signal
 import sys
 import threading
 import time
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Hashable, Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
+from typing import NamedTuple
 
 from ecosumo.errors import EcosumoError
 from ecosumo.study.integrity import ignore_sigint
@@ -134,6 +137,21 @@ def end_now(code: int) -> None:
     os._exit(code)
 
 
+def _died(what: str) -> EcosumoError:
+    return EcosumoError(f"a worker process died during a {what} (killed, or out of memory: try "
+                        "a smaller study.batch_size or fewer --workers); finished work is kept: "
+                        "continue with --resume")
+
+
+class Task(NamedTuple):
+    """A task of :meth:`WorkerPool.schedule`: ``fn(arg)``, its result stored under ``key``."""
+
+    priority: float
+    key: Hashable
+    fn: Callable
+    arg: object
+
+
 class WorkerPool:
     """Worker processes kept for a whole study (issue 22): one pool, started once, runs the
     batches, the Sobol' design, the statistics and the report's figures, instead of a pool per
@@ -181,9 +199,41 @@ class WorkerPool:
                     for future in done:
                         yield future.result()
         except BrokenProcessPool:
-            raise EcosumoError(f"a worker process died during a {what} (killed, or out of "
-                               "memory: try a smaller study.batch_size or fewer --workers); "
-                               "finished work is kept: continue with --resume") from None
+            raise _died(what) from None
+
+    def schedule(self, tasks: Iterable[Task], then: Callable[[Hashable, object], Iterable[Task]],
+                 *, what: str = "task") -> dict:
+        """Run ``tasks`` and those that ``then(key, result)`` adds as each one ends; the
+        results by key.
+
+        At most one task per worker runs at a time, and a worker that ends one gets the waiting
+        task of the lowest ``priority`` (then the earliest added): the caller decides the order
+        (long tasks first, short ones to fill the end), which a queue of every task at once
+        would not keep. A worker that died is an :class:`EcosumoError`.
+        """
+        waiting: list = []
+        added = itertools.count()
+
+        def add(batch: Iterable[Task]) -> None:
+            for task in batch:
+                heapq.heappush(waiting, (task.priority, next(added), task))
+
+        add(tasks)
+        running: dict[Future, Hashable] = {}
+        results = {}
+        try:
+            while waiting or running:
+                while waiting and len(running) < self.workers:
+                    task = heapq.heappop(waiting)[2]
+                    running[self._executor.submit(task.fn, task.arg)] = task.key
+                done, _ = wait(running, return_when=FIRST_COMPLETED)
+                for future in done:
+                    key = running.pop(future)
+                    results[key] = future.result()
+                    add(then(key, results[key]))
+        except BrokenProcessPool:
+            raise _died(what) from None
+        return results
 
     def close(self, *, ok: bool) -> None:
         """End the workers: after their tasks when ``ok``, else at once."""

@@ -3,9 +3,9 @@
 Reads the drivers and test drivers tables (:func:`ecosumo.study.results.read_drivers`; the drivers that meet the equal travel time
 and distance requirement), writes ``tables/*.csv`` and ``analysis/*.parquet`` (predictions for the
 figures). Pure statistics live in :mod:`ecosumo.analysis`; this module only wires them to files.
-Each scenario (traffic x vehicle) is analysed on its own, in parallel worker processes when
-there are several; every random draw is seeded from the scenario seed, so the tables do not
-depend on the worker count.
+Each scenario (traffic x vehicle) is analysed on its own, in parts (:func:`analyze_scenario`)
+that worker processes share when there are several; every random draw is seeded from the
+scenario seed, so the tables do not depend on the worker count.
 """
 
 from __future__ import annotations
@@ -26,7 +26,7 @@ from ecosumo.atomic import atomic_file
 from ecosumo.drivers import PARAMETERS
 from ecosumo.progress import progress
 from ecosumo.study.consumption import FUEL, Consumption, of_frame
-from ecosumo.study.pool import process_map
+from ecosumo.study.pool import Task, WorkerPool
 from ecosumo.study.results import SOBOL_DESIGN_FILE, read_drivers
 from ecosumo.study.routes import route_tables
 
@@ -112,12 +112,11 @@ def analyze_results(out_dir: str | Path, scenario, *, progress: bool = False,
         jobs.append((traffic, vehicle, sub, tsub, scenario.analysis, scenario.seed, dsub,
                      {p: tuple(scenario.ranges[p]) for p in PARAMETERS}))
     bar = _bar(len(jobs), progress, scenario.name)
-    if (pool is not None or workers > 1) and len(jobs) > 1:
-        results = []
-        for r in process_map(analyze_scenario, jobs, workers, ordered=True, what="statistic",
-                             pool=pool):
-            results.append(r)  # in job order: stable tables
-            bar.update(1)
+    if pool is not None and len(jobs) > 1:
+        results = _parts_on(pool, jobs, bar)
+    elif workers > 1 and len(jobs) > 1:
+        with WorkerPool(min(workers, len(jobs) * (len(GPR_KERNELS) + 2))) as own:
+            results = _parts_on(own, jobs, bar)
     else:
         results = []
         for job in jobs:
@@ -145,40 +144,119 @@ def analyze_results(out_dir: str | Path, scenario, *, progress: bool = False,
 
 
 def analyze_scenario(job) -> dict:
-    """Every statistic of one scenario (traffic x vehicle): rows for each table."""
-    # numba (dCov) and scikit-learn (GPR) load in the statistics workers only: at module level
-    # they made `ecosumo run` start 1.7 s later (an orchestrator import of 2.2 s, not 0.5 s)
-    from scipy.stats import spearmanr
+    """Every statistic of one scenario (traffic x vehicle): rows for each table.
 
-    from ecosumo.analysis.dcorr import dcor_convergence, dcor_table, select_features
-    from ecosumo.analysis.gpr import fit_gpr, likelihood_hessian
-    from ecosumo.analysis.gpr_cv import cross_validate_gpr, feature_matrix
+    Its parts one after another: :func:`scenario_head` (the summary and Table 3, whose dCor^2
+    p-values choose the GPR's inputs), :func:`scenario_gpr` per kernel (Table 5, the test
+    set) and :func:`scenario_rest` (everything else). ``analyze_results`` runs the parts as
+    separate pool tasks; each part draws its own random numbers from the scenario seed, so the
+    rows are the same either way.
+    """
+    head, features, dcor = scenario_head(job)
+    parts = [head]
+    if features is not None:
+        parts += [scenario_gpr(job, features, kernel) for kernel in gpr_kernels(job[4])]
+        parts.append(scenario_rest(job, dcor))
+    return merge_parts(parts)
 
-    traffic, vehicle, sub, tsub, spec, seed, design, ranges = job
-    out = {name: [] for name in TABLES}
-    out["gpr_cv_predictions"] = out["test_predictions"] = None
-    # "fuel" below is the vehicle's trip consumption: litres, or an electric car's kWh; the
-    # rows are written with litre names and renamed to the unit's at the end (_in_unit)
+
+def _parts_on(pool: WorkerPool, jobs: list, bar) -> list[dict]:
+    """:func:`analyze_scenario` of every job, its parts as separate tasks on ``pool``: the
+    heads first (their dCor^2 chooses the GPR inputs), then the GPR fits as the heads end (ARD
+    first, the longest), and the rests last (the shortest: they fill the end, where a scenario
+    per task left one worker idle while the other finished the last scenario)."""
+    # (job, part) -> result; part: "head", a kernel, "rest"
+    order = {"ard": 1, "isotropic": 2}
+
+    def then(key, result):
+        i, part = key
+        if part != "head":
+            left[i] -= 1
+            if not left[i]:
+                bar.update(1)
+            return []
+        features, dcor = result[1], result[2]
+        if features is None:
+            bar.update(1)
+            return []
+        kernels = gpr_kernels(jobs[i][4])
+        left[i] = len(kernels) + 1
+        return ([Task(order.get(k, 1), (i, k), _gpr_part, (jobs[i], features, k))
+                 for k in kernels] + [Task(3, (i, "rest"), _rest_part, (jobs[i], dcor))])
+
+    left = {}
+    done = pool.schedule([Task(0, (i, "head"), scenario_head, job) for i, job in enumerate(jobs)],
+                         then, what="statistic")
+    results = []
+    for i, job in enumerate(jobs):  # in job order: stable tables
+        head, features, _ = done[(i, "head")]
+        parts = [head]
+        if features is not None:
+            parts += [done[(i, k)] for k in gpr_kernels(job[4])] + [done[(i, "rest")]]
+        results.append(merge_parts(parts))
+    return results
+
+
+def _gpr_part(args) -> dict:
+    return scenario_gpr(*args)
+
+
+def _rest_part(args) -> dict:
+    return scenario_rest(*args)
+
+
+def gpr_kernels(spec) -> list[str]:
+    """Table 5's kernels, the headline one first: its predictions feed the figures and its
+    rows come first."""
+    return sorted(GPR_KERNELS, key=lambda k: k != spec.gpr_kernel)
+
+
+def merge_parts(parts: list[dict]) -> dict:
+    """One scenario's rows from its parts, in the order given (each table's rows come from one
+    kind of part; Table 5's kernel by kernel)."""
+    out = {name: [row for part in parts for row in part.get(name, [])] for name in TABLES}
+    for name in ("gpr_cv_predictions", "test_predictions"):
+        frames = [part[name] for part in parts if part.get(name) is not None]
+        out[name] = frames[0] if frames else None
+    return out
+
+
+def _scenario_data(job):
+    """What every part of a scenario starts from: the key of its rows, the consumption unit,
+    trip consumption ("fuel": litres, or an electric car's kWh; rows are written with litre
+    names and renamed to the unit's at the end, _in_unit) and the drivers' parameters."""
+    traffic, vehicle, sub = job[0], job[1], job[2]
     unit = of_frame(sub)
     key = {"scenario": f"{traffic}/{vehicle}", "traffic": traffic,
            "kind": sub["kind"].iloc[0], "vehicle": vehicle, "unit": unit.unit}
     fuel = sub[unit.column].to_numpy()
     params = {p: sub[p].to_numpy() for p in PARAMETERS}
+    return key, unit, fuel, params
+
+
+def scenario_head(job) -> tuple[dict, list[str] | None, dict[str, float]]:
+    """The summary row and Table 3 (dCor^2 with permutation p-values and intervals); the GPR
+    inputs they select (None below 10 drivers: no further statistic) and dCor^2 by parameter."""
+    from ecosumo.analysis.dcorr import dcor_table, select_features  # numba: workers only
+
+    traffic, vehicle, sub, tsub, spec, seed, design, ranges = job
+    key, unit, fuel, params = _scenario_data(job)
+    out = {name: [] for name in TABLES}
     n = fuel.size
     out["summary"].append({**key, "drivers": n, "mean_fuel_l": fuel.mean(),
                            "min_fuel_l": fuel.min(), "max_fuel_l": fuel.max(),
                            "mean_distance_m": sub["distance_m"].mean(),
                            "mean_l_per_100km": float(np.mean(fuel / sub["distance_m"] * 1e5))})
     if n < 10:
-        return out
+        return _in_unit(out, unit), None, {}
     # Table 3 and Figs 10-11
     rows = dcor_table(params, fuel, num_resamples=spec.dcor_resamples, seed=seed)
     n_boot = spec.bootstrap_resamples
-    counts = None
     if n_boot:  # one set of resampled drivers for every training-set statistic of the scenario
         counts = iv.bootstrap_counts(n, n_boot, iv.bootstrap_rng(seed, traffic, vehicle))
         out["summary"][0]["mean_fuel_l_low"], out["summary"][0]["mean_fuel_l_high"] = (
             iv.percentile_interval(iv.bootstrap_means(fuel, counts)))
+        del counts  # 1 byte per driver and resample: scenario_rest draws the same again
         # dCor^2: half-samples without replacement (ties bias it; intervals.py docstring)
         boot = iv.bootstrap_dcor(params, fuel, iv.half_sample_counts(
             n, n_boot, iv.bootstrap_rng(seed, traffic, vehicle, "half")))  # freed once used
@@ -191,26 +269,24 @@ def analyze_scenario(job) -> dict:
             r["ordering_share"] = full
             r["bootstrap_resamples"] = n_boot
     out["dcor"] = [{**key, **r} for r in rows]
-    sizes = np.unique(np.linspace(min(10, n), n, spec.convergence_points).astype(int))
-    for p, values in dcor_convergence(params, fuel, sizes).items():
-        out["dcor_convergence"] += [{**key, "parameter": p, "n": int(s), "dcor": float(v)}
-                                    for s, v in zip(sizes, values)]
-    # Table 4 and Fig 12
-    fit = fit_quintic(params["a_m_s2"], fuel)
-    q_iv = {}
-    if counts is not None:
-        qb = iv.bootstrap_quintic(params["a_m_s2"], fuel, counts)
-        counts = None  # 1 byte per driver and resample, not held through the GPR: drawn again
-        q_iv = {f"{k}_{end}": v for k in ("r2", "spread_pct")
-                for end, v in zip(("low", "high"), iv.percentile_interval(qb[k]))}
-    out["quintic"].append({**key, "r2": fit.r2, "rmse_l": fit.rmse, "rmse_dof_l": fit.rmse_dof,
-                           "n": fit.n, "spread_pct": fuel_spread_pct(params["a_m_s2"], fuel),
-                           **q_iv,
-                           **{f"z{i + 1}": c for i, c in enumerate(fit.coefficients)},
-                           **{k: float(v) for k, v in fit.extrema().items()}})
-    # Table 5 and Fig 15: inputs = parameters with p < alpha. The fit on all training drivers
-    # predicts the test population and is the start point of every fold's optimisation.
+    # Table 5's inputs: the parameters with p < alpha
     features = select_features(rows, spec.alpha) or ["a_m_s2"]
+    return _in_unit(out, unit), features, {r["parameter"]: r["dcor"] for r in rows}
+
+
+def scenario_gpr(job, features: list[str], kernel: str) -> dict:
+    """Table 5 and Fig 15 for one kernel: the GPR on ``features`` with its cross-validation,
+    and (Eqs. 22-23, Figs 15-16) its predictions of the test population."""
+    from ecosumo.analysis.gpr import fit_gpr, likelihood_hessian  # scikit-learn: workers only
+    from ecosumo.analysis.gpr_cv import cross_validate_gpr, feature_matrix
+
+    traffic, vehicle, sub, tsub, spec, seed, design, ranges = job
+    key, unit, fuel, params = _scenario_data(job)
+    out = {name: [] for name in TABLES}
+    out["gpr_cv_predictions"] = out["test_predictions"] = None
+    n, n_boot = fuel.size, spec.bootstrap_resamples
+    # The fit on all training drivers predicts the test population and is the start point of
+    # every fold's optimisation.
     x = feature_matrix(params, features)
     take = np.arange(n)[: spec.gpr_max_train]
     kept_test = None
@@ -218,68 +294,97 @@ def analyze_scenario(job) -> dict:
         kept_test = tsub[tsub["kept"]].sort_values("driver")
         if len(kept_test) < 10:
             kept_test = None
-    # the headline kernel first: its predictions feed the figures and its rows come first
-    kernels = sorted(GPR_KERNELS, key=lambda k: k != spec.gpr_kernel)
     cv_idx = (iv.bootstrap_indices(take.size, n_boot, iv.bootstrap_rng(seed, traffic, vehicle,
                                                                        "cv")) if n_boot else None)
     test_idx = (iv.bootstrap_indices(len(kept_test), n_boot, iv.bootstrap_rng(
         seed, traffic, vehicle, "test")) if n_boot and kept_test is not None else None)
-    for kernel in kernels:
-        gpr_kw = {"basis": spec.gpr_basis, "ard": kernel == "ard", "seed": seed}
-        warm = take.size >= GPR_WARM_FROM
-        model = fit_gpr(x[take], fuel[take], feature_names=features,
-                        pilot=PILOT_DRIVERS if warm else None, **gpr_kw)
-        cv = cross_validate_gpr(x[take], fuel[take], folds=spec.gpr_folds,
-                                theta0=model.kernel.theta, hessian=(
-                                    likelihood_hessian(model, fuel[take])
-                                    if warm else None), **gpr_kw)
-        g_iv = {}
-        if cv_idx is not None:
-            mb = iv.bootstrap_prediction_metrics(fuel[take], cv["predictions"], cv_idx)
-            g_iv = _interval_columns(mb, {"r2": "r2", "rmse": "rmse_l"})
-        out["gpr"].append({**key, "features": " ".join(features), "basis": spec.gpr_basis,
-                           "kernel": kernel, "headline": kernel == spec.gpr_kernel,
-                           "folds": spec.gpr_folds, "n": int(take.size),
-                           "r2": cv["r2"], "rmse_l": cv["rmse_l"], **g_iv,
-                           "fold_r2_min": min(cv["fold_r2"]), "fold_r2_max": max(cv["fold_r2"]),
-                           "sigma_f_l": model.sigma_f, "sigma_noise_l": model.sigma_noise,
-                           "log_marginal_likelihood": model.log_marginal_likelihood,
-                           "length_scale": " ".join(f"{v:.4g}" for v in model.length_scale)})
-        if kernel == spec.gpr_kernel:
-            out["gpr_cv_predictions"] = pd.DataFrame({
-                **key, "driver": sub["driver"].to_numpy()[take], "observed_l": fuel[take],
-                "predicted_l": cv["predictions"]})
-        # Eqs. (22)-(23), Figs 15-16: predict the test population
-        if kept_test is None:
-            continue
-        xt = feature_matrix({p: kept_test[p].to_numpy() for p in PARAMETERS}, features)
-        pred = model.predict(xt)
-        true = kept_test[unit.column].to_numpy()
-        t_iv = {}
-        if test_idx is not None:
-            mb = iv.bootstrap_prediction_metrics(true, pred, test_idx, kl_bins=spec.kl_bins)
-            t_iv = _interval_columns(mb, {"r2": "r2", "rmse": "rmse_l"})
-        kl = float(kl_divergence(true, pred, bins=spec.kl_bins))
-        if test_idx is not None:
-            t_iv["kl_low"], t_iv["kl_high"] = iv.bias_shifted_interval(mb["kl"], kl,
-                                                                      lower_bound=0.0)
-        out["test"].append({**key, "features": " ".join(features), "kernel": kernel,
-                            "headline": kernel == spec.gpr_kernel, "n": int(true.size),
-                            "rmse_l": rmse(true, pred), "r2": r_squared(true, pred),
-                            "kl": kl, **t_iv,
-                            "kl_bins": spec.kl_bins, "set_aside": int((~tsub["kept"]).sum())})
-        if kernel == spec.gpr_kernel:
-            out["test_predictions"] = pd.DataFrame({**key, "driver": kept_test["driver"].to_numpy(),
-                                                    "observed_l": true, "predicted_l": pred})
-            # Fig. 16: the binned P and Q the KL divergence above is computed on
-            edges, p_bin, q_bin = histogram_pmfs(true, pred, bins=spec.kl_bins)
-            out["test_distributions"] += [
-                {**key, "bin": i, "fuel_low_l": edges[i], "fuel_high_l": edges[i + 1],
-                 "p_simulated": p_bin[i], "q_predicted": q_bin[i]} for i in range(p_bin.size)]
+    gpr_kw = {"basis": spec.gpr_basis, "ard": kernel == "ard", "seed": seed}
+    warm = take.size >= GPR_WARM_FROM
+    model = fit_gpr(x[take], fuel[take], feature_names=features,
+                    pilot=PILOT_DRIVERS if warm else None, **gpr_kw)
+    cv = cross_validate_gpr(x[take], fuel[take], folds=spec.gpr_folds,
+                            theta0=model.kernel.theta, hessian=(
+                                likelihood_hessian(model, fuel[take]) if warm else None),
+                            **gpr_kw)
+    g_iv = {}
+    if cv_idx is not None:
+        mb = iv.bootstrap_prediction_metrics(fuel[take], cv["predictions"], cv_idx)
+        g_iv = _interval_columns(mb, {"r2": "r2", "rmse": "rmse_l"})
+    out["gpr"].append({**key, "features": " ".join(features), "basis": spec.gpr_basis,
+                       "kernel": kernel, "headline": kernel == spec.gpr_kernel,
+                       "folds": spec.gpr_folds, "n": int(take.size),
+                       "r2": cv["r2"], "rmse_l": cv["rmse_l"], **g_iv,
+                       "fold_r2_min": min(cv["fold_r2"]), "fold_r2_max": max(cv["fold_r2"]),
+                       "sigma_f_l": model.sigma_f, "sigma_noise_l": model.sigma_noise,
+                       "log_marginal_likelihood": model.log_marginal_likelihood,
+                       "length_scale": " ".join(f"{v:.4g}" for v in model.length_scale)})
+    if kernel == spec.gpr_kernel:
+        out["gpr_cv_predictions"] = pd.DataFrame({
+            **key, "driver": sub["driver"].to_numpy()[take], "observed_l": fuel[take],
+            "predicted_l": cv["predictions"]})
+    if kept_test is None:
+        return _in_unit(out, unit)
+    # Eqs. (22)-(23), Figs 15-16: predict the test population
+    xt = feature_matrix({p: kept_test[p].to_numpy() for p in PARAMETERS}, features)
+    pred = model.predict(xt)
+    true = kept_test[unit.column].to_numpy()
+    t_iv = {}
+    if test_idx is not None:
+        mb = iv.bootstrap_prediction_metrics(true, pred, test_idx, kl_bins=spec.kl_bins)
+        t_iv = _interval_columns(mb, {"r2": "r2", "rmse": "rmse_l"})
+    kl = float(kl_divergence(true, pred, bins=spec.kl_bins))
+    if test_idx is not None:
+        t_iv["kl_low"], t_iv["kl_high"] = iv.bias_shifted_interval(mb["kl"], kl, lower_bound=0.0)
+    out["test"].append({**key, "features": " ".join(features), "kernel": kernel,
+                        "headline": kernel == spec.gpr_kernel, "n": int(true.size),
+                        "rmse_l": rmse(true, pred), "r2": r_squared(true, pred),
+                        "kl": kl, **t_iv,
+                        "kl_bins": spec.kl_bins, "set_aside": int((~tsub["kept"]).sum())})
+    if kernel == spec.gpr_kernel:
+        out["test_predictions"] = pd.DataFrame({**key, "driver": kept_test["driver"].to_numpy(),
+                                                "observed_l": true, "predicted_l": pred})
+        # Fig. 16: the binned P and Q the KL divergence above is computed on
+        edges, p_bin, q_bin = histogram_pmfs(true, pred, bins=spec.kl_bins)
+        out["test_distributions"] += [
+            {**key, "bin": i, "fuel_low_l": edges[i], "fuel_high_l": edges[i + 1],
+             "p_simulated": p_bin[i], "q_predicted": q_bin[i]} for i in range(p_bin.size)]
+    return _in_unit(out, unit)
+
+
+def scenario_rest(job, dcor: dict[str, float]) -> dict:
+    """The scenario's other statistics: dCor^2 convergence, Table 4 (the quintic), Sobol' and
+    delta, and SUMO's emission models on the same drivers; ``dcor`` is Table 3's dCor^2 by
+    parameter (the Sobol' ranking is compared with it)."""
+    from scipy.stats import spearmanr  # scipy.stats: workers only (1.6 s of imports)
+
+    from ecosumo.analysis.dcorr import dcor_convergence
+
+    traffic, vehicle, sub, tsub, spec, seed, design, ranges = job
+    key, unit, fuel, params = _scenario_data(job)
+    out = {name: [] for name in TABLES}
+    n, n_boot = fuel.size, spec.bootstrap_resamples
+    sizes = np.unique(np.linspace(min(10, n), n, spec.convergence_points).astype(int))
+    for p, values in dcor_convergence(params, fuel, sizes).items():
+        out["dcor_convergence"] += [{**key, "parameter": p, "n": int(s), "dcor": float(v)}
+                                    for s, v in zip(sizes, values)]
+    # Table 4 and Fig 12
+    fit = fit_quintic(params["a_m_s2"], fuel)
+    q_iv = {}
+    if n_boot:  # the scenario's resampled drivers (scenario_head's mean interval)
+        counts = iv.bootstrap_counts(n, n_boot, iv.bootstrap_rng(seed, traffic, vehicle))
+        qb = iv.bootstrap_quintic(params["a_m_s2"], fuel, counts)
+        del counts
+        q_iv = {f"{k}_{end}": v for k in ("r2", "spread_pct")
+                for end, v in zip(("low", "high"), iv.percentile_interval(qb[k]))}
+    out["quintic"].append({**key, "r2": fit.r2, "rmse_l": fit.rmse, "rmse_dof_l": fit.rmse_dof,
+                           "n": fit.n, "spread_pct": fuel_spread_pct(params["a_m_s2"], fuel),
+                           **q_iv,
+                           **{f"z{i + 1}": c for i, c in enumerate(fit.coefficients)},
+                           **{k: float(v) for k, v in fit.extrema().items()}})
     _sensitivity(out, key, spec, seed, ranges, params, fuel, design, traffic, vehicle, unit)
     if out["sobol"]:  # does Sobol' ST rank the parameters as dCor^2 does? (the report's sentence)
         st_rank = ranking({r["parameter"]: r["ST"] for r in out["sobol"]})
-        dc_rank = ranking({r["parameter"]: r["dcor"] for r in rows})
+        dc_rank = ranking(dcor)
         for r in out["sobol"]:
             r.update(st_ranking=" > ".join(st_rank), dcor_ranking=" > ".join(dc_rank),
                      same_ranking_as_dcor=st_rank == dc_rank,
@@ -313,6 +418,8 @@ def analyze_scenario(job) -> dict:
             **{f"dcor_{p}": float(stats[p][0]) for p in PARAMETERS},
             **{f"paper_dcor_{p}": float(ref_stats[p][0]) for p in PARAMETERS}})
     return _in_unit(out, unit)
+
+
 
 
 def _in_unit(out: dict, unit: Consumption) -> dict:
