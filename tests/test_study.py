@@ -113,10 +113,10 @@ def test_same_results_for_one_and_two_workers_and_any_batching(tmp_path):
     pd.testing.assert_frame_equal(da, db, check_exact=True)
 
 
-def test_a_study_on_workers_started_by_the_caller_is_the_same_study(tmp_path):
+def test_a_study_on_workers_started_by_the_caller_is_the_same_study(tmp_path, monkeypatch):
     """``ecosumo run`` starts the workers before it imports the report (start_workers): the
-    study runs on those processes, starts none of its own, and its results are those of one
-    worker; nothing is started for one worker or a Dask scheduler, or for a refused count."""
+    study runs on those processes, starts none of its own (nor do its replicates), and its
+    results are those of one worker; nothing is started for one worker or a Dask scheduler, or for a refused count."""
     import multiprocessing
 
     from ecosumo.errors import InputError
@@ -125,12 +125,22 @@ def test_a_study_on_workers_started_by_the_caller_is_the_same_study(tmp_path):
     one = run_study(sc, tmp_path / "one", workers=1, progress=False, report=False)
     with start_workers(sc, 2) as pool:
         started = {p.pid for p in multiprocessing.active_children()}
+
+        def more(*args, **kwargs):
+            raise AssertionError("a study started workers of its own beside the caller's")
+
+        monkeypatch.setattr("ecosumo.study.orchestrator.start_workers", more)
         two = run_study(sc, tmp_path / "two", workers=2, progress=False, report=False, pool=pool)
+        rep = run_study(sc.with_overrides(replicates=1), tmp_path / "rep", workers=2,
+                        progress=False, report=False, pool=pool)  # its replicate too
         assert {p.pid for p in multiprocessing.active_children()} == started
+    assert json.loads((rep / "replicates" / "r1" / "manifest.json").read_text())[
+        "status"] == "complete"
     pd.testing.assert_frame_equal(pd.read_parquet(one / "drivers.parquet"),
                                   pd.read_parquet(two / "drivers.parquet"), check_exact=True)
     for table in sorted((one / "tables").glob("*.csv")):
         assert table.read_bytes() == (two / "tables" / table.name).read_bytes(), table.name
+    monkeypatch.undo()
     assert start_workers(sc, 1) is None
     assert start_workers(sc, 2, scheduler="tcp://127.0.0.1:8786") is None
     before = multiprocessing.active_children()

@@ -465,7 +465,8 @@ def _stages(scenario, out_dir, manifest, tasks, todo, n_workers, pool, *, worker
 
         t1 = time.perf_counter()
         manifest["replicates"] = run_replicates(scenario, out_dir, run_study, workers=workers,
-                                                progress=progress)  # unfinished ones continue
+                                                progress=progress, pool=pool)  # unfinished
+        # ones continue; on this study's workers
         manifest["timings_s"]["replicates"] = round(time.perf_counter() - t1, 3)
         cpu.mark("replicates")
     manifest["status"] = "complete"

@@ -45,11 +45,13 @@ def replicate_scenario(scenario, seed: int, k: int):
 
 
 def run_replicates(scenario, out_dir: Path, run_study, *, workers: int | None = None,
-                   progress: bool = False) -> dict:
+                   progress: bool = False, pool=None) -> dict:
     """Run the scenario's replicates into ``out_dir/replicates`` and write the summary tables.
 
     ``run_study`` runs one study (the orchestrator's, passed in: a replicate is a study of its
-    own, and this module sits below the orchestrator). A replicate folder left by an
+    own, and this module sits below the orchestrator), on the main study's worker ``pool``
+    when given (its workers have imported everything a study needs; a pool per replicate
+    started and imported again each time, beside the main study's idle one). A replicate folder left by an
     interrupted run is continued (``--resume`` semantics; its manifest's identity must match),
     a finished one is read as it is. Returns the manifest entry (count, seeds, folders).
     """
@@ -64,7 +66,8 @@ def run_replicates(scenario, out_dir: Path, run_study, *, workers: int | None = 
             done = None  # not started, or cut off before its manifest was written
         if not (done and done.get("status") == "complete" and done.get("seed") == seed):
             run_study(replicate_scenario(scenario, seed, k), folder, workers=workers,
-                      resume=(folder / MANIFEST).exists(), progress=progress, report=False)
+                      resume=(folder / MANIFEST).exists(), progress=progress, report=False,
+                      pool=pool)
         folders.append(str(folder.relative_to(out_dir)))
     main = read_tables(out_dir)
     reps = [read_results(out_dir / f).tables for f in folders]
