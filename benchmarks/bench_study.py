@@ -2,7 +2,7 @@
 
 Run by hand (not in CI):  .venv/bin/python benchmarks/bench_study.py [--skip-sumo] [--skip-100k]
     [--skip-cold] [--skip-one-worker] [--skip-ev] [--skip-engines] [--skip-personal]
-    [--no-emissions-row]
+    [--no-emissions-row] [--repeat N]
 
 Each study runs as its own `ecosumo run` process (workers = 2, one per core), end to end: batches,
 statistics and the HTML report (the 100k study without a report). The table gives its wall time,
@@ -18,6 +18,11 @@ answer's wall time (``bench_commute.py``'s timing; ``--skip-personal``), each wi
 breakdown of the stages (simulate = the study's
 batches; the Sobol' design, collect, statistics and report are the other stages; "other" is
 the rest of the wall time: process start, trace checks, writing the manifest).
+
+``--repeat N`` runs every study N times, in rounds (each round runs each study once, in the same
+order), and gives each ratio per round: its median, its range and in how many of the N rounds
+the target held (the machine's noise is several seconds, as large as some of the effects);
+the table shows every run.
 """
 
 from __future__ import annotations
@@ -113,6 +118,45 @@ def breakdown(r: dict) -> str:
     return text
 
 
+def ratio_values(rows: dict) -> dict[str, float]:
+    """The wall-clock ratios of issue 22's study targets in one round of runs (those measured)."""
+    out = {}
+    fast = rows.get("paper.toml, engine fast")
+    sumo = rows.get("paper.toml, engine sumo")
+    one = rows.get("paper.toml, engine fast, 1 worker")
+    if fast:
+        out["fast paper.toml, wall / simulate (target <= 3)"] = fast["wall_s"] / fast["simulation"]
+    if sumo and fast:
+        out["paper.toml SUMO / fast, end to end (target >= 5)"] = sumo["wall_s"] / fast["wall_s"]
+    if one and fast:
+        out["fast paper.toml, 1 worker / 2 workers (target >= 1.7)"] = (one["wall_s"]
+                                                                        / fast["wall_s"])
+    return out
+
+
+def _met(name: str, value: float) -> bool:
+    target = float(re.search(r"target [<>]= ([\d.]+)", name).group(1))
+    return value <= target if "<=" in name else value >= target
+
+
+def repeated_ratios(rounds: list[dict]) -> list[str]:
+    """Each ratio over the rounds: median, range, and in how many rounds its target held."""
+    import statistics
+
+    per = {}
+    for rows in rounds:
+        for name, value in ratio_values(rows).items():
+            per.setdefault(name, []).append(value)
+    out = [f"issue 22 study targets over {len(rounds)} rounds (each ratio from the runs of one "
+           "round):"]
+    for name, values in per.items():
+        held = sum(_met(name, v) for v in values)
+        out.append(f"  {name}: median {statistics.median(values):.2f}, "
+                   f"{min(values):.2f}-{max(values):.2f}; target held in {held} of "
+                   f"{len(values)} rounds ({', '.join(f'{v:.2f}' for v in values)})")
+    return out
+
+
 def issue22_ratios(rows: dict) -> list[str]:
     """Issue 22's targets, each with the measured ratio (or why it is not measured here)."""
     out = ["issue 22 targets (ratios of runs of this invocation):"]
@@ -193,8 +237,14 @@ def main() -> None:
                         help="leave out bench_commute.py's timing (the personal answer's wall time)")
     parser.add_argument("--no-emissions-row", action="store_true",
                         help="also time paper.toml without the SUMO emission comparison")
+    parser.add_argument("--repeat", type=int, default=1, metavar="N",
+                        help="run every study N times, in rounds; each ratio per round, with "
+                             "in how many rounds its target held")
     args = parser.parse_args()
+    if args.repeat < 1:
+        parser.error(f"--repeat must be at least 1, got {args.repeat}")
     rows = []
+    rounds: list[dict] = [{} for _ in range(args.repeat)]
     with tempfile.TemporaryDirectory(prefix="ecosumo-bench-") as tmp:
         tmp = Path(tmp)
         cases = []
@@ -216,20 +266,22 @@ def main() -> None:
         if not args.skip_100k:
             cases.append(("100,000 drivers streaming, engine fast",
                           ROOT / "benchmarks" / "scenarios" / "stream100k.toml", ("--no-report",)))
-        for i, (label, scenario, extra, *more) in enumerate(cases):
-            out = tmp / f"run{i}"
-            env = None
-            if more and more[0] == "cold":
-                env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp / f"numba-cache{i}")}
-            r = run(scenario, out, *extra, env=env, workers=more[1] if len(more) > 1 else 2)
-            rows.append((label, r))
-            shutil.rmtree(out)
-            print(f"done: {label}: {r['wall_s']:.1f} s", file=sys.stderr)
-    print(f"{'study':<44} {'wall s':>8} {'CPU s':>7} {'cores':>5} {'load':>5} {'simulate s':>11} {'design s':>9} {'collect s':>10} "
+        for k in range(args.repeat):
+            for i, (label, scenario, extra, *more) in enumerate(cases):
+                out = tmp / f"run{i}"
+                env = None
+                if more and more[0] == "cold":  # a new empty cache in every round
+                    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp / f"numba-cache{i}-{k}")}
+                r = run(scenario, out, *extra, env=env, workers=more[1] if len(more) > 1 else 2)
+                rows.append((label if args.repeat == 1 else f"{label} [{k + 1}]", r))
+                rounds[k][label] = r
+                shutil.rmtree(out)
+                print(f"done: {label}: {r['wall_s']:.1f} s", file=sys.stderr)
+    print(f"{'study':<48} {'wall s':>8} {'CPU s':>7} {'cores':>5} {'load':>5} {'simulate s':>11} {'design s':>9} {'collect s':>10} "
           f"{'analyse s':>10} {'report s':>9} {'report %':>9} {'peak MB':>8}")
     for label, r in rows:
         report_s = r.get("report", float("nan"))
-        print(f"{label:<44} {r['wall_s']:8.1f} {r['cpu_total_s']:7.1f} "
+        print(f"{label:<48} {r['wall_s']:8.1f} {r['cpu_total_s']:7.1f} "
               f"{r['cpu_total_s'] / r['wall_s']:5.2f} {max(r['load']):5.1f} "
               f"{r.get('simulation', float('nan')):11.1f} "
               f"{r.get('sobol_design', float('nan')):9.1f} {r.get('collect', float('nan')):10.1f} "
@@ -248,7 +300,11 @@ def main() -> None:
         side["bench_commute"] = side_benchmark("bench_commute.py")
         print("done: bench_commute.py", file=sys.stderr)
     print()
-    print("\n".join(issue22_ratios({**dict(rows), **side})))
+    print("\n".join(issue22_ratios({**rounds[-1], **side})))
+    if args.repeat > 1:
+        print("  (the lines above: the last round)")
+        print()
+        print("\n".join(repeated_ratios(rounds)))
 
 
 if __name__ == "__main__":

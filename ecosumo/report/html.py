@@ -14,9 +14,7 @@ the driver's page); plotting lives in :mod:`ecosumo.report.figures`.
 from __future__ import annotations
 
 import html
-import multiprocessing
 import os
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 from ecosumo.atomic import write_text
@@ -27,7 +25,7 @@ from ecosumo.report.paper import load_paper_results, paper_key
 from ecosumo.report.sections import engine_statement
 from ecosumo.report.toolkit import document
 from ecosumo.report.writer import Writer
-from ecosumo.study.pool import worker_init
+from ecosumo.study.pool import WorkerPool
 from ecosumo.study.results import Results, read_results
 from ecosumo.vehicles.catalog import load_vehicles
 
@@ -95,11 +93,7 @@ def _figure_pool(workers: int | None):
     workers = max(1, min(int(workers), MAX_FIGURE_WORKERS))
     if workers == 1:
         return None
-    pool = ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"),
-                               initializer=worker_init, initargs=(os.getpid(),))
-    for _ in range(workers):
-        pool.submit(F.warm_up)
-    return pool
+    return WorkerPool(workers, prepare=F.warm_up, start=True)
 
 
 def write_report(out_dir: Path, *, workers: int | None = None, pool=None) -> Path:
@@ -127,6 +121,7 @@ def write_report(out_dir: Path, *, workers: int | None = None, pool=None) -> Pat
     else:
         for _ in range(pool.workers):
             pool.submit(F.warm_up)
+    ok = False
     try:
         res = read_results(out_dir)  # refuses a failed, interrupted or unreadable run
         info = vehicle_info(res)
@@ -136,9 +131,10 @@ def write_report(out_dir: Path, *, workers: int | None = None, pool=None) -> Pat
             body.append(f'<h2 id="{anchor}">{html.escape(title)}</h2>{section(w)}')
         for done in w.pending:
             done.result()  # a figure that failed to draw fails the report
+        ok = True
     finally:
         if own and pool is not None:
-            pool.shutdown(wait=True, cancel_futures=True)
+            pool.close(ok=ok)
     toc = "".join(f'<li><a href="#{a}">{html.escape(t)}</a></li>' for a, t, _ in SECTIONS)
     name = html.escape(res.scenario.name)
     page = document(f"ecosumo: {res.scenario.name}", (

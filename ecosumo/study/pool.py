@@ -170,6 +170,7 @@ class WorkerPool:
     def __init__(self, workers: int, *, prepare: Callable[[], object] | None = None,
                  start: bool = False) -> None:
         self.workers = max(1, int(workers))
+        self._futures: list[Future] = []  # submitted and not seen done (close waits for them)
         self._executor = ProcessPoolExecutor(self.workers,
                                              mp_context=multiprocessing.get_context("spawn"),
                                              initializer=worker_init,
@@ -178,17 +179,19 @@ class WorkerPool:
         # another one is never noticed, and the run hangs - the very thing this module prevents)
         if start:  # every worker now (the executor starts one per task submitted to it, until
             for _ in range(self.workers):  # it has them all): their start and ``prepare`` run
-                self._executor.submit(_ready)  # beside what the caller does next
+                self.submit(_ready)  # beside what the caller does next
 
     def submit(self, fn: Callable, *args) -> Future:
-        return self._executor.submit(fn, *args)
+        future = self._executor.submit(fn, *args)
+        self._futures = [f for f in self._futures if not f.done()] + [future]
+        return future
 
     def map(self, fn: Callable, items: Iterable, *, ordered: bool = False,
             what: str = "task") -> Iterator:
         """``fn(item)`` for every item, yielding the results as they finish (``ordered``: in
         the order of ``items``); a worker that died is an :class:`EcosumoError`."""
         try:
-            futures = [self._executor.submit(fn, item) for item in items]
+            futures = [self.submit(fn, item) for item in items]
             if ordered:
                 for future in futures:
                     yield future.result()
@@ -225,7 +228,7 @@ class WorkerPool:
             while waiting or running:
                 while waiting and len(running) < self.workers:
                     task = heapq.heappop(waiting)[2]
-                    running[self._executor.submit(task.fn, task.arg)] = task.key
+                    running[self.submit(task.fn, task.arg)] = task.key
                 done, _ = wait(running, return_when=FIRST_COMPLETED)
                 for future in done:
                     key = running.pop(future)
@@ -236,10 +239,15 @@ class WorkerPool:
         return results
 
     def close(self, *, ok: bool) -> None:
-        """End the workers: after their tasks when ``ok``, else at once."""
+        """End the workers: after their tasks when ``ok``, else at once.
+
+        Once their tasks have ended the workers are stopped rather than asked to exit: an exit
+        runs each worker's interpreter shutdown, 0.45 s with the statistics and figure modules
+        imported, in the last, serial, moment of every study (issue 22); they hold nothing to
+        write by then (every output is written, atomically, inside its task).
+        """
         if ok:
-            self._executor.shutdown(wait=True)
-            return
+            wait(self._futures)  # the caller's tasks it did not wait for itself
         self._executor.shutdown(wait=False, cancel_futures=True)
         procs = getattr(self._executor, "_processes", None) or {}  # private, the only handle
         for proc in list(procs.values()):
