@@ -212,8 +212,9 @@ def _check_workers(scenario: Scenario, workers: int | None) -> None:
 
 def prepare_worker() -> None:
     """What a study's worker does as it starts, before its first batch: import this module (and
-    so the batches', statistics' and design's modules: unpickling this function does) and ready
-    numba's compiler (``study/_warm_kernel.py``). Together ~1.2 CPU-s that the first batch paid."""
+    so the batches' and the design's modules: unpickling this function does; scikit-learn and
+    scipy.stats load with the first statistics task) and ready numba's compiler
+    (``study/_warm_kernel.py``). Together ~1.2-1.4 CPU-s that the first batch paid."""
     from ecosumo.study._warm_kernel import one_more
 
     one_more(1)

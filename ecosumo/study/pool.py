@@ -158,7 +158,8 @@ class WorkerPool:
     stage (each paid ~1-2.6 s of process start and imports; the workers keep what they
     imported). ``map`` is :func:`process_map` on these workers; ``submit`` is the executor's
     (the report's figures). As a context manager: on an error, Ctrl-C or SIGTERM the workers
-    are terminated at once; on a normal exit they finish and end.
+    are terminated at once; on a normal exit they finish their tasks and are stopped
+    (:meth:`close`).
 
     ``prepare``, a picklable function of no arguments, runs once in each worker as it starts
     (the study's: :func:`ecosumo.study.orchestrator.prepare_worker`); ``start`` starts every
