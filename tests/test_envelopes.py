@@ -121,3 +121,45 @@ def test_compiled_chunk_scan_and_envelope_are_the_numpy_bits():
     assert not envelope_columns(bad, 2.0 ** (ENV_FRAC_BITS - 64), ENV_MAX, 0, np.empty(2),
                                 np.empty(2), np.zeros((3, 2), dtype=np.int64),
                                 np.zeros((3, 2), dtype=np.int64))
+
+
+def test_the_reducer_refuses_what_fixed_point_sum_refuses():
+    """The compiled envelope pass refuses a speed whose value or square is not finite or not
+    below ENV_MAX (the sums would no longer be exact), as fixed_point_sum (the numpy reference)
+    does for the same columns; a speed just inside is summed to fixed_point_sum's limbs."""
+    import pytest
+
+    from ecosumo.drivers import draw_uniform_drivers
+    from ecosumo.engines import fast
+    from ecosumo.engines.base import EngineConfig, iter_chunks
+    from ecosumo.study.reduction import TripReducer
+    from ecosumo.study.scenario import TABLE1_RANGES
+    from ecosumo.traces.io import leader_trace
+    from ecosumo.traces.trace import Trace
+    from ecosumo.vehicles.catalog import get_vehicle
+
+    trace = leader_trace({"name": "udds", "trace": str(ROOT / "data/cycles/udds.csv")}, 1.0)
+    traj = fast.simulate(trace, draw_uniform_drivers(TABLE1_RANGES, np.arange(4), seed=2),
+                         EngineConfig(step_s=1.0))
+    flat = Trace("udds", traj.time_s, traj.leader_speed_m_s)
+    car = {"car": get_vehicle("accord_table2")}
+    inside = np.sqrt(ENV_MAX) * (1 - 1e-9)  # its square is below ENV_MAX
+    for bad, refused in ((inside, False), (np.sqrt(ENV_MAX), True), (np.nan, True),
+                         (np.inf, True), (-ENV_MAX, True)):
+        red = TripReducer(flat, 4, traj.n_steps, car, envelope=True)
+        chunks = iter_chunks(traj, 64, 1.0)
+        red(next(chunks))
+        chunk = next(chunks)
+        chunk.speed_m_s[2, 5] = bad
+        v = chunk.speed_m_s.copy()
+        if refused:  # the column the reference refuses: the speeds, or only their squares
+            column = v if not np.isfinite(bad) or abs(bad) >= ENV_MAX else v * v
+            with pytest.raises(ValueError, match="envelope values must be finite"):
+                fixed_point_sum(column)
+            with pytest.raises(ValueError, match="envelope values must be finite"):
+                red(chunk)
+        else:
+            red(chunk)
+            cols = slice(chunk.start, chunk.stop)
+            assert np.array_equal(red.v_sum[:, cols], fixed_point_sum(v))
+            assert np.array_equal(red.v_sq[:, cols], fixed_point_sum(v * v))
