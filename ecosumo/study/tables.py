@@ -152,11 +152,18 @@ def analyze_scenario(job) -> dict:
     separate pool tasks; each part draws its own random numbers from the scenario seed, so the
     rows are the same either way.
     """
-    head, features, dcor = scenario_head(job)
+    first = scenario_head(job)
+    return _assembled(job, first, lambda part: scenario_rest(job, first[2]) if part == "rest"
+                      else scenario_gpr(job, first[1], part))
+
+
+def _assembled(job, first: tuple, part_of) -> dict:
+    """One scenario's rows from its head's result (:func:`scenario_head`) and ``part_of(part)``
+    for each further part (a GPR kernel, then "rest"), in table order."""
+    head, features, _ = first
     parts = [head]
     if features is not None:
-        parts += [scenario_gpr(job, features, kernel) for kernel in gpr_kernels(job[4])]
-        parts.append(scenario_rest(job, dcor))
+        parts += [part_of(kernel) for kernel in gpr_kernels(job[4])] + [part_of("rest")]
     return merge_parts(parts)
 
 
@@ -187,14 +194,8 @@ def _parts_on(pool: WorkerPool, jobs: list, bar) -> list[dict]:
     left = {}
     done = pool.schedule([Task(0, (i, "head"), scenario_head, job) for i, job in enumerate(jobs)],
                          then, what="statistic")
-    results = []
-    for i, job in enumerate(jobs):  # in job order: stable tables
-        head, features, _ = done[(i, "head")]
-        parts = [head]
-        if features is not None:
-            parts += [done[(i, k)] for k in gpr_kernels(job[4])] + [done[(i, "rest")]]
-        results.append(merge_parts(parts))
-    return results
+    return [_assembled(job, done[(i, "head")], lambda part, i=i: done[(i, part)])
+            for i, job in enumerate(jobs)]  # in job order: stable tables
 
 
 def _gpr_part(args) -> dict:
