@@ -380,6 +380,22 @@ def _batches(out: Path) -> int:
     return len(list((out / "batches").rglob("b*.parquet")))
 
 
+def _pool_workers(pid: int) -> list[int]:
+    """The pool workers of ecosumo process ``pid``: its children that are Python, forked (the
+    parent's command line) or spawned (``spawn_main``), not netconvert or SUMO."""
+    own = Path(f"/proc/{pid}/cmdline").read_bytes()
+    children = subprocess.run(["pgrep", "-P", str(pid)], capture_output=True, text=True)
+    found = []
+    for child in children.stdout.split():
+        try:
+            line = Path(f"/proc/{child}/cmdline").read_bytes()
+        except FileNotFoundError:  # ended meanwhile
+            continue
+        if line == own or b"spawn_main" in line:
+            found.append(int(child))
+    return found
+
+
 @pytest.fixture(scope="module")
 def slow_reference(tmp_path_factory) -> tuple[Path, Path]:
     """A study slow enough (0.1 s step, 40 batches) to be stopped part-way."""
@@ -420,9 +436,7 @@ def test_a_worker_killed_mid_run_fails_the_run_instead_of_hanging(tmp_path, slow
                              str(out), "--workers", "2", "--no-report", "--quiet"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     _wait_for(lambda: _batches(out) >= 1, "a batch")
-    workers = [int(p) for p in subprocess.run(["pgrep", "-P", str(proc.pid)], capture_output=True,
-                                              text=True).stdout.split()
-               if b"spawn_main" in Path(f"/proc/{p}/cmdline").read_bytes()]
+    workers = _pool_workers(proc.pid)
     os.kill(workers[0], signal.SIGKILL)
     _, err = proc.communicate(timeout=TIMEOUT_S)
     assert proc.returncode == 1 and "a worker process died" in err and "Traceback" not in err
@@ -443,9 +457,7 @@ def test_workers_die_with_a_parent_killed_by_sigkill(tmp_path):
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             start_new_session=True)
     _wait_for(lambda: _batches(out) >= 1, "a batch")
-    workers = [int(p) for p in subprocess.run(["pgrep", "-P", str(proc.pid)], capture_output=True,
-                                              text=True).stdout.split()
-               if b"spawn_main" in Path(f"/proc/{p}/cmdline").read_bytes()]
+    workers = _pool_workers(proc.pid)
     assert len(workers) == 2
     proc.kill()
     proc.wait()

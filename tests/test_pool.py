@@ -84,6 +84,67 @@ def test_a_started_pool_has_every_worker_prepared_before_its_first_task():
         assert set(pool.map(_pid, range(6))) <= started
 
 
+def _sigterm_is_default(_item) -> bool:
+    return signal.getsignal(signal.SIGTERM) == signal.SIG_DFL
+
+
+def _forked_from(_item) -> tuple[int, str | None]:
+    return os.getppid(), os.environ.get("ECOSUMO_TEST_PREPARED_BY")
+
+
+def test_an_inheriting_pool_forks_its_workers_after_preparing_here(monkeypatch):
+    """``inherit=True`` (the study's pool, issue 22): ``prepare`` runs once, in this process,
+    and the workers are forked copies that have what it did; each still runs one BLAS thread
+    and ends on SIGTERM although this process has a handler of its own (the CLI's)."""
+    monkeypatch.delenv("ECOSUMO_TEST_PREPARED_BY", raising=False)
+
+    def handler(signum, frame):
+        raise AssertionError("a worker ran the parent's SIGTERM handler")
+
+    import threading
+
+    deadline = time.monotonic() + 5.0  # an earlier test's pool threads end a moment after it
+    while threading.active_count() > 1 and time.monotonic() < deadline:
+        time.sleep(0.05)
+    old = signal.signal(signal.SIGTERM, handler)
+    try:
+        before = _children()
+        with WorkerPool(2, prepare=_mark_prepared, start=True, inherit=True) as pool:
+            assert pool.forked
+            assert os.environ["ECOSUMO_TEST_PREPARED_BY"] == str(os.getpid())  # ran here
+            started = _children() - before
+            assert len(started) == 2
+            assert set(pool.map(_forked_from, range(4))) == {(os.getpid(), str(os.getpid()))}
+            assert all(pool.map(_sigterm_is_default, range(4)))
+            libraries = pool.submit(_blas_threads, None).result()
+            assert libraries and all(threads == 1 for _, threads in libraries), libraries
+        deadline = time.monotonic() + 5.0
+        while _children() & started and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert not _children() & started  # terminated: SIGTERM ended them
+    finally:
+        signal.signal(signal.SIGTERM, old)
+
+
+def test_an_inheriting_pool_spawns_when_this_process_runs_other_threads(monkeypatch):
+    """A fork copies the locks of the other threads but not the threads (a notebook's kernel
+    has some): then the workers are spawned and each runs ``prepare`` itself."""
+    import threading
+
+    monkeypatch.delenv("ECOSUMO_TEST_PREPARED_BY", raising=False)
+    stop = threading.Event()
+    other = threading.Thread(target=stop.wait)
+    other.start()
+    try:
+        with WorkerPool(2, prepare=_mark_prepared, start=True, inherit=True) as pool:
+            assert not pool.forked
+            assert "ECOSUMO_TEST_PREPARED_BY" not in os.environ  # not here
+            assert all(pool.map(_prepared, range(4)))  # in each worker
+    finally:
+        stop.set()
+        other.join()
+
+
 def test_an_unstarted_pool_starts_its_workers_with_the_first_tasks():
     before = _children()
     with WorkerPool(2) as pool:

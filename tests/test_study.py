@@ -133,7 +133,7 @@ def test_a_study_on_workers_started_by_the_caller_is_the_same_study(tmp_path, mo
         two = run_study(sc, tmp_path / "two", workers=2, progress=False, report=False, pool=pool)
         rep = run_study(sc.with_overrides(replicates=1), tmp_path / "rep", workers=2,
                         progress=False, report=False, pool=pool)  # its replicate too
-        assert {p.pid for p in multiprocessing.active_children()} == started
+        assert not {p.pid for p in multiprocessing.active_children()} - started  # none new
     assert json.loads((rep / "replicates" / "r1" / "manifest.json").read_text())[
         "status"] == "complete"
     pd.testing.assert_frame_equal(pd.read_parquet(one / "drivers.parquet"),

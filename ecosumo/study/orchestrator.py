@@ -211,10 +211,11 @@ def _check_workers(scenario: Scenario, workers: int | None) -> None:
 
 
 def prepare_worker() -> None:
-    """What a study's worker does as it starts, before its first batch: import this module (and
-    so the batches' and the design's modules: unpickling this function does; scikit-learn and
-    scipy.stats load with the first statistics task) and ready numba's compiler
-    (``study/_warm_kernel.py``). Together ~1.2-1.4 CPU-s that the first batch paid."""
+    """What a study's worker needs before its first batch: this module (and so the batches' and
+    the design's modules: unpickling this function imports them; scikit-learn and scipy.stats
+    load with the first statistics task) and numba's compiler ready (``study/_warm_kernel.py``).
+    Together ~1.2-1.4 CPU-s that the first batch paid. On Linux it runs once, in the process
+    that forks the workers (``WorkerPool(inherit=True)``); elsewhere in each spawned worker."""
     from ecosumo.study._warm_kernel import one_more
 
     one_more(1)
@@ -222,8 +223,10 @@ def prepare_worker() -> None:
 
 def start_workers(scenario: Scenario, workers: int | None = None, *,
                   scheduler: str | None = None) -> WorkerPool | None:
-    """The study's worker processes, started now: their process start and imports run while the
-    caller goes on (``ecosumo run`` imports the report meanwhile; issue 22). Pass the pool to
+    """The study's worker processes, started now: on Linux forked from this process once it has
+    imported what they need (:func:`prepare_worker`), elsewhere spawned, their start and
+    imports running while the caller goes on (``ecosumo run`` imports the report and plans
+    meanwhile; issue 22). Pass the pool to
     :func:`run_study` (``pool=``) and close it after (it is a context manager). None when the
     study runs in this process (one worker) or on a Dask cluster (``scheduler``).
 
@@ -236,7 +239,7 @@ def start_workers(scenario: Scenario, workers: int | None = None, *,
     local = _worker_count(scenario, workers)
     if local <= 1 or scheduler:
         return None
-    return WorkerPool(local, prepare=prepare_worker, start=True)
+    return WorkerPool(local, prepare=prepare_worker, start=True, inherit=True)
 
 
 def run_study(scenario: Scenario, out_dir: str | os.PathLike, *, workers: int | None = None,

@@ -36,11 +36,14 @@ def worker_init(parent_pid: int, prepare: Callable[[], object] | None = None) ->
     then hung or printed BrokenPipeError tracebacks), then ``prepare()`` when given (what the
     pool's tasks will need, imported before the first task arrives: :class:`WorkerPool`).
 
-    On Linux the kernel sends SIGKILL when the thread that started the worker ends
+    SIGTERM ends the worker (a forked one inherited the parent's handler, which would turn it
+    into the parent's interruption). On Linux the kernel sends SIGKILL when the thread that
+    started the worker ends
     (``prctl(PR_SET_PDEATHSIG)``; process_map's pools are started by the thread that iterates
     them); elsewhere a daemon thread checks the parent every second. A parent that died before
     this ran is noticed at once.
     """
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)  # a forked worker has the parent's handler
     ignore_sigint()
     one_blas_thread()
     _die_with(parent_pid)
@@ -110,6 +113,15 @@ def tree_cpu_s() -> float:
     return total
 
 
+def can_fork() -> bool:
+    """Whether :class:`WorkerPool` may fork its workers (``inherit``): on Linux (macOS's system
+    libraries are not fork-safe; Windows has no fork), from a process whose only Python thread
+    is this one (a fork copies the other threads' locks but not the threads: a lock held at
+    that moment would stay held in the worker; a notebook's kernel, for one, has threads)."""
+    return (sys.platform.startswith("linux") and "fork" in multiprocessing.get_all_start_methods()
+            and threading.active_count() == 1)
+
+
 def _ready() -> None:
     """The task that starts a worker (``WorkerPool(start=True)``): nothing to do."""
 
@@ -166,14 +178,27 @@ class WorkerPool:
     worker at once instead of at the first tasks, so that process start and ``prepare`` run
     while the caller still reads its inputs (issue 22: ``ecosumo run`` imports the report
     meanwhile).
+
+    ``inherit``: on Linux the workers are forked from this process, which runs ``prepare``
+    once first, so they start with what it imported instead of importing it each (issue 22:
+    ~1.4 CPU-s of imports and numba's setup per worker, paid twice on 2 workers and once in a
+    1-worker study): the study's pool, started before its progress bars
+    (:func:`ecosumo.study.orchestrator.start_workers`). Where :func:`can_fork` says no, or
+    without ``inherit``, the workers are spawned (a fresh interpreter each) and run ``prepare``
+    themselves.
     """
 
     def __init__(self, workers: int, *, prepare: Callable[[], object] | None = None,
-                 start: bool = False) -> None:
+                 start: bool = False, inherit: bool = False) -> None:
         self.workers = max(1, int(workers))
         self._futures: list[Future] = []  # submitted and not seen done (close waits for them)
+        self.forked = inherit and can_fork()
+        if self.forked and prepare is not None:
+            prepare()  # here, once: the workers are copies of this process
+            prepare = None
+        method = "fork" if self.forked else "spawn"
         self._executor = ProcessPoolExecutor(self.workers,
-                                             mp_context=multiprocessing.get_context("spawn"),
+                                             mp_context=multiprocessing.get_context(method),
                                              initializer=worker_init,
                                              initargs=(os.getpid(), prepare))
         # (no max_tasks_per_child: in Python 3.11 a worker killed while the executor replaces
