@@ -27,6 +27,11 @@ from typing import IO, Iterable
 
 from tqdm import tqdm
 
+# No monitor thread (tqdm's, which checks every 10 s for a bar that stopped redrawing): the
+# study forks its workers after its progress bar exists, and a fork is only sound in a process
+# without threads of its own (``study/pool.py`` ``can_fork``; issue 22).
+tqdm.monitor_interval = 0
+
 #: A line each time the done share passes another multiple of this.
 LINE_FRACTION = 0.1
 #: ... or when this long [s] has passed since the last line (work without a total, slow steps).

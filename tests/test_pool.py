@@ -84,6 +84,18 @@ def test_a_started_pool_has_every_worker_prepared_before_its_first_task():
         assert set(pool.map(_pid, range(6))) <= started
 
 
+@pytest.fixture
+def forkable(monkeypatch):
+    """``can_fork`` as in ``ecosumo run``'s process, whose only thread is the main one: this
+    test process may hold idle threads of earlier tests (Dask's offload thread lives on), which
+    ``can_fork`` would rightly count (the next test checks that it does)."""
+    import sys
+
+    if not sys.platform.startswith("linux"):
+        pytest.skip("workers are forked on Linux only")
+    monkeypatch.setattr("ecosumo.study.pool.can_fork", lambda: True)
+
+
 def _sigterm_is_default(_item) -> bool:
     return signal.getsignal(signal.SIGTERM) == signal.SIG_DFL
 
@@ -92,28 +104,28 @@ def _forked_from(_item) -> tuple[int, str | None]:
     return os.getppid(), os.environ.get("ECOSUMO_TEST_PREPARED_BY")
 
 
-def test_an_inheriting_pool_forks_its_workers_after_preparing_here(monkeypatch):
-    """``inherit=True`` (the study's pool, issue 22): ``prepare`` runs once, in this process,
-    and the workers are forked copies that have what it did; each still runs one BLAS thread
-    and ends on SIGTERM although this process has a handler of its own (the CLI's)."""
+def test_an_inheriting_pool_forks_its_workers_at_the_first_task_after_preparing_here(
+        monkeypatch, forkable):
+    """``inherit=True`` (the study's pool, issue 22): nothing starts before the first task;
+    then ``prepare`` runs once, in this process, and the workers are forked copies that have
+    what it did and what this process imported; each still runs one BLAS thread and ends on
+    SIGTERM although this process has a handler of its own (the CLI's)."""
     monkeypatch.delenv("ECOSUMO_TEST_PREPARED_BY", raising=False)
 
     def handler(signum, frame):
         raise AssertionError("a worker ran the parent's SIGTERM handler")
 
-    import threading
-
-    deadline = time.monotonic() + 5.0  # an earlier test's pool threads end a moment after it
-    while threading.active_count() > 1 and time.monotonic() < deadline:
-        time.sleep(0.05)
     old = signal.signal(signal.SIGTERM, handler)
     try:
         before = _children()
         with WorkerPool(2, prepare=_mark_prepared, start=True, inherit=True) as pool:
+            assert pool.forked is None and _children() == before and not pool.pids
+            assert "ECOSUMO_TEST_PREPARED_BY" not in os.environ
+            first = pool.submit(_pid, None).result()
             assert pool.forked
             assert os.environ["ECOSUMO_TEST_PREPARED_BY"] == str(os.getpid())  # ran here
             started = _children() - before
-            assert len(started) == 2
+            assert len(started) == 2 and first in started and pool.pids == started
             assert set(pool.map(_forked_from, range(4))) == {(os.getpid(), str(os.getpid()))}
             assert all(pool.map(_sigterm_is_default, range(4)))
             libraries = pool.submit(_blas_threads, None).result()
@@ -137,7 +149,7 @@ def test_an_inheriting_pool_spawns_when_this_process_runs_other_threads(monkeypa
     other.start()
     try:
         with WorkerPool(2, prepare=_mark_prepared, start=True, inherit=True) as pool:
-            assert not pool.forked
+            assert pool.forked is False and len(pool.pids) == 2  # spawned, and started now
             assert "ECOSUMO_TEST_PREPARED_BY" not in os.environ  # not here
             assert all(pool.map(_prepared, range(4)))  # in each worker
     finally:
@@ -150,6 +162,13 @@ def test_an_unstarted_pool_starts_its_workers_with_the_first_tasks():
     with WorkerPool(2) as pool:
         assert _children() == before
         assert not any(pool.map(_prepared, range(2)))  # no prepare given: no mark
+
+
+def test_an_inheriting_pool_that_never_had_a_task_closes_without_starting_workers(forkable):
+    before = _children()
+    with WorkerPool(2, start=True, inherit=True) as pool:
+        pass
+    assert pool.forked is None and _children() == before
 
 
 def test_schedule_runs_the_lowest_priority_first_and_the_tasks_each_result_adds():

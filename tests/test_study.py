@@ -124,8 +124,6 @@ def test_a_study_on_workers_started_by_the_caller_is_the_same_study(tmp_path, mo
     sc = load_scenario(small_scenario(tmp_path, engine="fast", test=12))
     one = run_study(sc, tmp_path / "one", workers=1, progress=False, report=False)
     with start_workers(sc, 2) as pool:
-        started = {p.pid for p in multiprocessing.active_children()}
-
         def more(*args, **kwargs):
             raise AssertionError("a study started workers of its own beside the caller's")
 
@@ -133,7 +131,8 @@ def test_a_study_on_workers_started_by_the_caller_is_the_same_study(tmp_path, mo
         two = run_study(sc, tmp_path / "two", workers=2, progress=False, report=False, pool=pool)
         rep = run_study(sc.with_overrides(replicates=1), tmp_path / "rep", workers=2,
                         progress=False, report=False, pool=pool)  # its replicate too
-        assert not {p.pid for p in multiprocessing.active_children()} - started  # none new
+        assert len(pool.pids) == 2  # forked at the first batch (Linux), or spawned at once
+        assert {p.pid for p in multiprocessing.active_children()} <= pool.pids  # none beside
     assert json.loads((rep / "replicates" / "r1" / "manifest.json").read_text())[
         "status"] == "complete"
     pd.testing.assert_frame_equal(pd.read_parquet(one / "drivers.parquet"),

@@ -215,7 +215,8 @@ def prepare_worker() -> None:
     the design's modules: unpickling this function imports them; scikit-learn and scipy.stats
     load with the first statistics task) and numba's compiler ready (``study/_warm_kernel.py``).
     Together ~1.2-1.4 CPU-s that the first batch paid. On Linux it runs once, in the process
-    that forks the workers (``WorkerPool(inherit=True)``); elsewhere in each spawned worker."""
+    that forks the workers, before its first batch (``WorkerPool(inherit=True)``); elsewhere in
+    each spawned worker as it starts."""
     from ecosumo.study._warm_kernel import one_more
 
     one_more(1)
@@ -223,10 +224,10 @@ def prepare_worker() -> None:
 
 def start_workers(scenario: Scenario, workers: int | None = None, *,
                   scheduler: str | None = None) -> WorkerPool | None:
-    """The study's worker processes, started now: on Linux forked from this process once it has
-    imported what they need (:func:`prepare_worker`), elsewhere spawned, their start and
-    imports running while the caller goes on (``ecosumo run`` imports the report and plans
-    meanwhile; issue 22). Pass the pool to
+    """The study's worker processes: on Linux forked from this process at the study's first
+    batch, once it has planned the study and run :func:`prepare_worker` (they inherit what it
+    imported); elsewhere spawned now, their start and imports running while the caller goes on
+    (``ecosumo run`` imports the report and plans meanwhile; issue 22). Pass the pool to
     :func:`run_study` (``pool=``) and close it after (it is a context manager). None when the
     study runs in this process (one worker) or on a Dask cluster (``scheduler``).
 

@@ -179,38 +179,55 @@ class WorkerPool:
     while the caller still reads its inputs (issue 22: ``ecosumo run`` imports the report
     meanwhile).
 
-    ``inherit``: on Linux the workers are forked from this process, which runs ``prepare``
-    once first, so they start with what it imported instead of importing it each (issue 22:
-    ~1.4 CPU-s of imports and numba's setup per worker, paid twice on 2 workers and once in a
-    1-worker study): the study's pool, started before its progress bars
-    (:func:`ecosumo.study.orchestrator.start_workers`). Where :func:`can_fork` says no, or
-    without ``inherit``, the workers are spawned (a fresh interpreter each) and run ``prepare``
-    themselves.
+    ``inherit``: on Linux the workers are forked from this process at the first task, once it
+    has run ``prepare`` itself, so they start with everything it imported by then instead of
+    importing it each (issue 22: the study's modules, numba's setup, the Sobol' design's SALib
+    and scipy.stats: ~2 CPU-s per worker, paid twice on 2 workers and once in a 1-worker study).
+    A fork is instant, so ``start`` waits for that first task. Where :func:`can_fork` says no
+    (at that moment), or without ``inherit``, the workers are spawned (a fresh interpreter
+    each) and run ``prepare`` themselves.
     """
 
     def __init__(self, workers: int, *, prepare: Callable[[], object] | None = None,
                  start: bool = False, inherit: bool = False) -> None:
         self.workers = max(1, int(workers))
         self._futures: list[Future] = []  # submitted and not seen done (close waits for them)
-        self.forked = inherit and can_fork()
-        if self.forked and prepare is not None:
+        self._prepare = prepare
+        #: True once the workers are forked, False once spawned, None until the first task
+        #: decides (``inherit`` on a system that can fork).
+        self.forked: bool | None = None
+        self._executor: ProcessPoolExecutor | None = None
+        if not (inherit and can_fork()):
+            self._start("spawn")
+            if start:  # every worker now (the executor starts one per task submitted to it,
+                for _ in range(self.workers):  # until it has them all): their start and
+                    self.submit(_ready)  # ``prepare`` run beside what the caller does next
+
+    def _start(self, method: str) -> None:
+        prepare = self._prepare
+        if method == "fork" and prepare is not None:
             prepare()  # here, once: the workers are copies of this process
             prepare = None
-        method = "fork" if self.forked else "spawn"
+        self.forked = method == "fork"
         self._executor = ProcessPoolExecutor(self.workers,
                                              mp_context=multiprocessing.get_context(method),
                                              initializer=worker_init,
                                              initargs=(os.getpid(), prepare))
         # (no max_tasks_per_child: in Python 3.11 a worker killed while the executor replaces
         # another one is never noticed, and the run hangs - the very thing this module prevents)
-        if start:  # every worker now (the executor starts one per task submitted to it, until
-            for _ in range(self.workers):  # it has them all): their start and ``prepare`` run
-                self.submit(_ready)  # beside what the caller does next
 
     def submit(self, fn: Callable, *args) -> Future:
+        if self._executor is None:  # an inheriting pool's first task: fork now if still sound
+            self._start("fork" if can_fork() else "spawn")
         future = self._executor.submit(fn, *args)
         self._futures = [f for f in self._futures if not f.done()] + [future]
         return future
+
+    @property
+    def pids(self) -> set[int]:
+        """The worker processes' ids (none before an inheriting pool's first task)."""
+        procs = getattr(self._executor, "_processes", None) or {}  # private, the only handle
+        return set(procs)
 
     def map(self, fn: Callable, items: Iterable, *, ordered: bool = False,
             what: str = "task") -> Iterator:
@@ -272,6 +289,8 @@ class WorkerPool:
         imported, in the last, serial, moment of every study (issue 22); they hold nothing to
         write by then (every output is written, atomically, inside its task).
         """
+        if self._executor is None:  # never given a task: no worker started
+            return
         if ok:
             wait(self._futures)  # the caller's tasks it did not wait for itself
         self._executor.shutdown(wait=False, cancel_futures=True)
