@@ -766,7 +766,10 @@ def main(argv: list[str] | None = None) -> int:
     if main_thread:
         old_handler = signal.signal(signal.SIGTERM, _terminate)  # `timeout`, schedulers
     try:
-        return args.func(args)
+        code = args.func(args)
+        if argv is None and threading.active_count() == 1:  # the program, done: every output
+            _end_program(code)  # written (atomically) and closed, no thread left to join
+        return code
     except BrokenPipeError:  # output piped into e.g. head, which stopped reading
         sys.stderr.close()
         return 0
@@ -789,6 +792,28 @@ def main(argv: list[str] | None = None) -> int:
     finally:
         if main_thread:
             signal.signal(signal.SIGTERM, old_handler)
+
+
+def _end_program(code) -> None:
+    """Exit with ``code`` once a command has ended: streams flushed and the ``atexit`` handlers
+    run, but without the interpreter's teardown of every module and object (~0.45 s at the end
+    of ``ecosumo run``, serial, after the last output; issue 22). Only where nothing is left to
+    write or join: every output is written atomically and closed inside its command, the
+    study's workers are terminated and their pool's threads joined (``WorkerPool.close``;
+    ``multiprocessing``'s own handler reaps the processes), and this is the only thread (the
+    interpreter's exit would first run the threads' exit hooks, such as
+    ``concurrent.futures``' join of a pool's manager thread, which this skips)."""
+    import atexit
+    import os
+
+    code = 0 if code is None else code if isinstance(code, int) else 1
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):  # closed, or a broken pipe
+            pass
+    atexit._run_exitfuncs()  # noqa: SLF001 (what Python's own exit would run first)
+    os._exit(code)
 
 
 if __name__ == "__main__":

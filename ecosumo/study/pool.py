@@ -155,6 +155,11 @@ def _died(what: str) -> EcosumoError:
                         "continue with --resume")
 
 
+#: Longest wait [s] for a closed pool's manager thread (it ends within milliseconds once the
+#: workers are terminated; a thread stuck on a pipe whose readers died is left behind).
+JOIN_S = 5.0
+
+
 class Task(NamedTuple):
     """A task of :meth:`WorkerPool.schedule`: ``fn(arg)``, its result stored under ``key``."""
 
@@ -284,19 +289,29 @@ class WorkerPool:
     def close(self, *, ok: bool) -> None:
         """End the workers: after their tasks when ``ok``, else at once.
 
-        Once their tasks have ended the workers are stopped rather than asked to exit: an exit
-        runs each worker's interpreter shutdown, 0.45 s with the statistics and figure modules
-        imported, in the last, serial, moment of every study (issue 22); they hold nothing to
-        write by then (every output is written, atomically, inside its task).
+        Once their tasks have ended the workers are terminated rather than asked to exit: an
+        exit runs a spawned worker's interpreter shutdown, 0.45 s with the statistics and figure
+        modules imported, in the last, serial, moment of every study (issue 22); they hold
+        nothing to write by then (every output is written, atomically, inside its task). Then
+        the executor's manager thread is joined (for at most :data:`JOIN_S`), so that no thread
+        of the pool outlives it: the next pool may fork, and the program's quick exit
+        (``cli._end_program``) does not race it.
         """
         if self._executor is None:  # never given a task: no worker started
             return
         if ok:
             wait(self._futures)  # the caller's tasks it did not wait for itself
-        self._executor.shutdown(wait=False, cancel_futures=True)
-        procs = getattr(self._executor, "_processes", None) or {}  # private, the only handle
-        for proc in list(procs.values()):
+        executor = self._executor
+        # private, the only handles; ``shutdown`` drops both (an earlier version read the
+        # processes after it, found none, and so never terminated a worker: each was left to
+        # exit on the manager thread's sentinel, after the caller's own exit had begun)
+        procs = list((getattr(executor, "_processes", None) or {}).values())
+        manager = getattr(executor, "_executor_manager_thread", None)
+        executor.shutdown(wait=False, cancel_futures=True)
+        for proc in procs:
             proc.terminate()
+        if manager is not None:
+            manager.join(timeout=JOIN_S)
 
     def __enter__(self) -> "WorkerPool":
         return self
