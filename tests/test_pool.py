@@ -204,6 +204,29 @@ def test_a_worker_runs_one_blas_thread():
     assert all(threads == 1 for _, threads in libraries), libraries
 
 
+def test_close_terminates_the_workers_at_once_and_leaves_no_thread_behind():
+    """On an error (``ok=False``) a worker in the middle of a long task is terminated, not
+    left to finish it; after a normal close no worker process and no pool thread is left (the
+    next pool may fork; the program may exit without joining anything). The pool used to read
+    the executor's processes after ``shutdown()``, which drops them: nothing was terminated."""
+    import threading
+
+    pool = WorkerPool(2)
+    pids = set(pool.map(_pid, range(4)))
+    pool.submit(_spin, 30.0)  # 30 s of CPU
+    time.sleep(0.5)  # under way
+    t0 = time.monotonic()
+    pool.close(ok=False)
+    while _children() & pids and time.monotonic() - t0 < 10.0:
+        time.sleep(0.05)
+    assert not _children() & pids, "a worker went on with its task after close(ok=False)"
+    before = {t.ident for t in threading.enumerate()}  # an earlier test's may live on (Dask's)
+    with WorkerPool(2) as pool:
+        pids = set(pool.map(_pid, range(4)))
+    assert not _children() & pids
+    assert {t.ident for t in threading.enumerate()} <= before, threading.enumerate()
+
+
 def test_a_worker_that_dies_is_an_error_not_a_hang():
     with pytest.raises(EcosumoError, match="a worker process died during a statistic"):
         with WorkerPool(2) as pool:
