@@ -295,7 +295,9 @@ class WorkerPool:
         nothing to write by then (every output is written, atomically, inside its task). Then
         the executor's manager thread is joined (for at most :data:`JOIN_S`), so that no thread
         of the pool outlives it: the next pool may fork, and the program's quick exit
-        (``cli._end_program``) does not race it.
+        (``cli._end_program``) does not race it. Not after an error or an interruption: there
+        the manager may wait on a pipe whose readers were just terminated (Python 3.11), and
+        the program is ending anyway (``end_now``; the quick exit needs no other thread left).
         """
         if self._executor is None:  # never given a task: no worker started
             return
@@ -310,7 +312,7 @@ class WorkerPool:
         executor.shutdown(wait=False, cancel_futures=True)
         for proc in procs:
             proc.terminate()
-        if manager is not None:
+        if manager is not None and ok:  # (after an error the program is ending: no wait)
             manager.join(timeout=JOIN_S)
 
     def __enter__(self) -> "WorkerPool":
