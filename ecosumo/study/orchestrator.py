@@ -212,8 +212,9 @@ def _check_workers(scenario: Scenario, workers: int | None) -> None:
 
 def prepare_worker() -> None:
     """What a study's worker needs before its first batch: this module (and so the batches' and
-    the design's modules: unpickling this function imports them; scikit-learn and scipy.stats
-    load with the first statistics task) and numba's compiler ready (``study/_warm_kernel.py``).
+    the design's modules: unpickling this function imports them; scikit-learn loads with the
+    first statistics task, scipy.stats too unless the worker was forked after the Sobol'
+    design's plan imported it) and numba's compiler ready (``study/_warm_kernel.py``).
     Together ~1.2-1.4 CPU-s that the first batch paid. On Linux it runs once, in the process
     that forks the workers, before its first batch (``WorkerPool(inherit=True)``); elsewhere in
     each spawned worker as it starts."""

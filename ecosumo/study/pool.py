@@ -228,11 +228,15 @@ class WorkerPool:
         self._futures = [f for f in self._futures if not f.done()] + [future]
         return future
 
+    def _processes(self) -> dict:
+        """pid -> process of the workers: the executor's private map, the only handle (None
+        once it is shut down, and before an inheriting pool's first task: then empty)."""
+        return getattr(self._executor, "_processes", None) or {}
+
     @property
     def pids(self) -> set[int]:
         """The worker processes' ids (none before an inheriting pool's first task)."""
-        procs = getattr(self._executor, "_processes", None) or {}  # private, the only handle
-        return set(procs)
+        return set(self._processes())
 
     def map(self, fn: Callable, items: Iterable, *, ordered: bool = False,
             what: str = "task") -> Iterator:
@@ -303,13 +307,12 @@ class WorkerPool:
             return
         if ok:
             wait(self._futures)  # the caller's tasks it did not wait for itself
-        executor = self._executor
-        # private, the only handles; ``shutdown`` drops both (an earlier version read the
-        # processes after it, found none, and so never terminated a worker: each was left to
-        # exit on the manager thread's sentinel, after the caller's own exit had begun)
-        procs = list((getattr(executor, "_processes", None) or {}).values())
-        manager = getattr(executor, "_executor_manager_thread", None)
-        executor.shutdown(wait=False, cancel_futures=True)
+        # taken first: ``shutdown`` drops both (an earlier version read the processes after
+        # it, found none, and so never terminated a worker: each was left to exit on the
+        # manager thread's sentinel, after the caller's own exit had begun)
+        procs = list(self._processes().values())
+        manager = getattr(self._executor, "_executor_manager_thread", None)  # private too
+        self._executor.shutdown(wait=False, cancel_futures=True)
         for proc in procs:
             proc.terminate()
         if manager is not None and ok:  # (after an error the program is ending: no wait)
