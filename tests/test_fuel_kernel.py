@@ -74,3 +74,41 @@ def test_pairwise_sum_is_numpys_summation_order():
         assert _fuel_kernel.pairwise_sum(x, 0, n) == x.sum(), n
         if n > 3:
             assert _fuel_kernel.pairwise_sum(x, 3, n - 3) == x[3:].sum(), n
+
+
+@pytest.mark.parametrize("model", ["fuel", "energy"])
+def test_row_lengths_are_each_rows_slice_alone(model):
+    """``lengths`` (a trip that ends inside a study's chunk, TripReducer._settle_pending):
+    each row's value is the 1-D numpy path's on its first ``lengths[i]`` samples, whatever the
+    rest of the row holds (NaN here), on a hilly road and a flat one."""
+    if model == "fuel":
+        fn, cars = trip_fuel_l, ["accord_table2", "f150_table2"]
+    else:
+        fn = trip_energy_kwh
+        cars = [n for n, car in load_vehicles().items() if car.electric is not None]
+    v, a, grade, elev = _drive(9, 256, 7)
+    lengths = np.array([0, 1, 7, 8, 9, 128, 129, 200, 256])
+    for i, k in enumerate(lengths):  # past a row's length: nothing that may be summed
+        for x in (v, a, grade, elev):
+            x[i, k:] = np.nan
+    for name in cars:
+        car = get_vehicle(name)
+        hilly = fn(v, a, 0.1, vehicle=car, grade=grade, elevation_m=elev, lengths=lengths)
+        flat = fn(v, a, 0.1, vehicle=car, lengths=lengths)
+        for i, k in enumerate(lengths):
+            assert hilly[i] == fn(v[i, :k], a[i, :k], 0.1, vehicle=car, grade=grade[i, :k],
+                                  elevation_m=elev[i, :k]), (name, k)
+            assert flat[i] == fn(v[i, :k], a[i, :k], 0.1, vehicle=car), (name, k)
+        assert flat[0] == 0.0 and np.isfinite(hilly).all()
+
+
+def test_row_lengths_refuse_what_they_cannot_mean():
+    car = get_vehicle("accord_table2")
+    v, a, _, _ = _drive(3, 20, 3)
+    for bad in ([1, 2], [0, 5, 21], [-1, 2, 3], [1.0, 2.0, 3.0]):
+        with pytest.raises(ValueError, match="lengths"):
+            trip_fuel_l(v, a, 0.1, vehicle=car, lengths=np.array(bad))
+    with pytest.raises(ValueError, match="lengths"):
+        trip_fuel_l(v[0], a[0], 0.1, vehicle=car, lengths=np.array([3]))
+    with pytest.raises(ValueError, match="lengths"):
+        trip_fuel_l(v, a, 0.1, vehicle=car, mask=v > 1, lengths=np.array([1, 2, 3]))

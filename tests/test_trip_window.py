@@ -167,6 +167,52 @@ def test_engine_rows_any_chunking_equal_a_direct_sum_to_the_trip_end():
     assert np.array_equal(sub.trip_fuel_l("car", DT), results[2][2:6])
 
 
+def test_trip_ends_inside_chunks_on_a_hilly_road_equal_each_drivers_slice():
+    """Trips that end inside a chunk ("pending" ends, summed at the end in one call per
+    vehicle) on a road with grade and altitude, for a combustion and an electric car: each
+    driver's total is, bit for bit, the model on that driver's own rows 1..end with the grade
+    and altitude at its positions, whatever the chunking."""
+    from ecosumo.drivers import draw_uniform_drivers
+    from ecosumo.engines import fast
+    from ecosumo.engines.base import EngineConfig
+    from ecosumo.study.consumption import of_vehicle
+    from ecosumo.study.scenario import TABLE1_RANGES
+    from ecosumo.traces.io import leader_trace
+    from ecosumo.vehicles.catalog import load_vehicles
+
+    udds = leader_trace({"name": "udds", "trace": str(ROOT / "data/cycles/udds.csv")}, DT)
+    d = np.linspace(0.0, 13_000.0, 60)
+    hilly = Trace("hilly", udds.time_s, udds.speed_m_s, profile_distance_m=d,
+                  profile_elevation_m=200.0 + 40.0 * np.sin(d / 900.0))
+    drivers = draw_uniform_drivers(TABLE1_RANGES, np.arange(12), seed=11)
+    traj = fast.simulate(hilly, drivers, EngineConfig(step_s=DT))
+    ev = next(n for n, car in load_vehicles().items() if car.electric is not None)
+    cars = {"car": get_vehicle("accord_table2"), "ev": get_vehicle(ev)}
+    for chunk_rows in (37, 256):
+        red = TripReducer(hilly, 12, traj.n_steps, cars)
+        for chunk in iter_chunks(traj, chunk_rows, DT):
+            red(chunk)
+        end = red.trip_end_rows()
+        assert np.all(red.arrival_rows() >= 0) and np.unique(end % chunk_rows).size > 1
+        for name, car in cars.items():
+            model = of_vehicle(car).model()
+            for i in range(12):
+                rows = slice(1, end[i] + 1)
+                x = traj.position_m[i, rows]
+                # the reducer's sum runs chunk by chunk: the same terms, other additions
+                direct = model(traj.speed_m_s[i, rows], traj.accel_m_s2[i, rows], DT,
+                               vehicle=car, grade=hilly.grade_at(x),
+                               elevation_m=hilly.elevation_at(x))
+                np.testing.assert_allclose(red.trip_total(name, DT)[i], direct, rtol=1e-12)
+            # a pending end's own chunk: its rows to the end, alone, give the same bits
+            i = int(np.flatnonzero(red._pending)[0])
+            rows = slice(max(end[i] // chunk_rows * chunk_rows, 1), end[i] + 1)
+            x = traj.position_m[i, rows]
+            part = model(traj.speed_m_s[i, rows], traj.accel_m_s2[i, rows], DT, vehicle=car,
+                         grade=hilly.grade_at(x), elevation_m=hilly.elevation_at(x))
+            assert red.trip_total(name, DT)[i] == red._pending_sum[name][i] + part
+
+
 def _subset(traj: Trajectories, sl: slice) -> Trajectories:
     return Trajectories(time_s=traj.time_s, leader_speed_m_s=traj.leader_speed_m_s,
                         leader_position_m=traj.leader_position_m,

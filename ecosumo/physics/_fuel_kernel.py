@@ -86,13 +86,13 @@ def pairwise_sum(a, lo, n):
 
 
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _power_row(speed, accel, grade, elevation, i, flat, aero_n, roll_c1, roll_c2, mg, inertia,
+def _power_row(speed, accel, grade, elevation, i, n, flat, aero_n, roll_c1, roll_c2, mg, inertia,
                inv_eta, out):
-    """One row of ``tractive_power_kw`` into ``out`` [steps]: the operations of its array path
+    """The first ``n`` values of one row of ``tractive_power_kw`` into ``out``: the operations of its array path
     (``C_h aero``, ``* v``, ``+ roll c1``, ``* v``, ``+ roll c2``, ``+ G m g``, ``+ 1.04 m a``,
     ``* v``, ``* 1/(3600 eta)``, v in km/h). ``flat``: grade 0 and C_h 1 (elevation 0), as the
     scalar path computes them."""
-    for c in range(out.size):
+    for c in range(n):
         vk = speed[i, c] * 3.6  # KMH_PER_M_S
         if flat:
             ch = 1.0
@@ -111,36 +111,40 @@ def _power_row(speed, accel, grade, elevation, i, flat, aero_n, roll_c1, roll_c2
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def fuel_row_sums(speed, accel, grade, elevation, flat, aero_n, roll_c1, roll_c2, mg, inertia,
-                  inv_eta, sum_p, sum_p2):
+def fuel_row_sums(speed, accel, grade, elevation, lengths, flat, aero_n, roll_c1, roll_c2, mg,
+                  inertia, inv_eta, sum_p, sum_p2):
     """Per row of [rows, steps]: ``sum(max(P, 0))`` and ``sum(max(P, 0)**2)`` (eq. (5)'s two
-    sums in :func:`ecosumo.physics.fuel.trip_fuel_l`) into ``sum_p``, ``sum_p2`` [rows]."""
+    sums in :func:`ecosumo.physics.fuel.trip_fuel_l`) over the row's first ``lengths[i]``
+    samples into ``sum_p``, ``sum_p2`` [rows]."""
     rows, steps = speed.shape
     p = np.empty(steps)
     for i in range(rows):
-        _power_row(speed, accel, grade, elevation, i, flat, aero_n, roll_c1, roll_c2, mg,
+        n = lengths[i]
+        _power_row(speed, accel, grade, elevation, i, n, flat, aero_n, roll_c1, roll_c2, mg,
                    inertia, inv_eta, p)
-        for c in range(steps):
+        for c in range(n):
             x = p[c]
             p[c] = x if not x <= 0.0 else 0.0  # np.maximum(P, 0.0)
-        sum_p[i] = pairwise_sum(p, 0, steps)
-        for c in range(steps):
+        sum_p[i] = pairwise_sum(p, 0, n)
+        for c in range(n):
             p[c] = p[c] * p[c]
-        sum_p2[i] = pairwise_sum(p, 0, steps)
+        sum_p2[i] = pairwise_sum(p, 0, n)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def battery_row_sums(speed, accel, grade, elevation, flat, aero_n, roll_c1, roll_c2, mg,
-                     inertia, inv_eta, max_regen, regen_eff, inv_drive_eff, min_regen_speed,
+def battery_row_sums(speed, accel, grade, elevation, lengths, flat, aero_n, roll_c1, roll_c2,
+                     mg, inertia, inv_eta, max_regen, regen_eff, inv_drive_eff, min_regen_speed,
                      aux, total):
     """Per row of [rows, steps]: the sum of the battery power of eqs. (E1)-(E3) over the wheel
-    power (``electric.battery_power_from_wheel_kw``'s operations) into ``total`` [rows]."""
+    power (``electric.battery_power_from_wheel_kw``'s operations) over the row's first
+    ``lengths[i]`` samples into ``total`` [rows]."""
     rows, steps = speed.shape
     p = np.empty(steps)
     for i in range(rows):
-        _power_row(speed, accel, grade, elevation, i, flat, aero_n, roll_c1, roll_c2, mg,
+        n = lengths[i]
+        _power_row(speed, accel, grade, elevation, i, n, flat, aero_n, roll_c1, roll_c2, mg,
                    inertia, inv_eta, p)
-        for c in range(steps):
+        for c in range(n):
             w = p[c]
             braking = w if not w >= 0.0 else 0.0  # np.minimum(P, 0.0)
             braking = braking if not braking <= -max_regen else -max_regen  # np.maximum
@@ -150,7 +154,7 @@ def battery_row_sums(speed, accel, grade, elevation, flat, aero_n, roll_c1, roll
             if speed[i, c] >= min_regen_speed:
                 out = out + braking
             p[c] = out + aux
-        total[i] = pairwise_sum(p, 0, steps)
+        total[i] = pairwise_sum(p, 0, n)
 
 
 def power_constants(vehicle, driveline_efficiency: float) -> tuple:
@@ -185,3 +189,24 @@ def kernel_inputs(speed: np.ndarray, accel, grade, elevation_m):
             return None
         arrays.append(x)
     return speed, accel, arrays[0], arrays[1], False
+
+
+def prefix_inputs(speed, accel, grade, elevation_m, mask, lengths) -> tuple[tuple, np.ndarray]:
+    """``kernel_inputs`` for sums over each row's first ``lengths[i]`` samples (the ``lengths``
+    of ``trip_fuel_l`` and ``trip_energy_kwh``), broadcasts made whole; and the lengths as
+    int64. Refuses 1-D input, a mask, and lengths that are not one count in 0..steps per row."""
+    speed = np.asarray(speed, dtype=np.float64)
+    if speed.ndim != 2 or mask is not None:
+        raise ValueError("lengths needs speed_m_s of shape [drivers, steps] and no mask")
+    rows, steps = speed.shape
+    n = np.asarray(lengths)
+    if n.shape != (rows,) or not np.issubdtype(n.dtype, np.integer) or (
+            rows and (n.min() < 0 or n.max() > steps)):
+        raise ValueError(f"lengths must be {rows} integers in 0..{steps}, one per row")
+    accel = np.broadcast_to(np.asarray(accel, dtype=np.float64), speed.shape)
+    grade, elev = (np.asarray(x, dtype=np.float64) for x in (grade, elevation_m))
+    if grade.ndim or elev.ndim or grade != 0.0 or elev != 0.0:  # else the flat road
+        grade, elev = (np.broadcast_to(x, speed.shape) for x in (grade, elev))
+    fused = kernel_inputs(speed, np.ascontiguousarray(accel), *(
+        np.ascontiguousarray(x) if x.ndim else x for x in (grade, elev)))
+    return fused, n.astype(np.int64)

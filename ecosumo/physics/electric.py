@@ -36,7 +36,7 @@ from typing import Protocol
 
 import numpy as np
 
-from ._fuel_kernel import battery_row_sums, kernel_inputs, power_constants
+from ._fuel_kernel import battery_row_sums, kernel_inputs, power_constants, prefix_inputs
 from .power import tractive_power_kw
 
 #: Seconds per hour: kW s -> kWh.
@@ -174,6 +174,7 @@ def trip_energy_kwh(
     grade: np.ndarray | float = 0.0,
     elevation_m: np.ndarray | float = 0.0,
     mask: np.ndarray | None = None,
+    lengths: np.ndarray | None = None,
 ) -> np.ndarray | float:
     """Net battery energy of a trip [kWh]: ``sum_i P_bat,i * step_s / 3600`` over the last axis.
 
@@ -196,6 +197,9 @@ def trip_energy_kwh(
         Altitude (for C_h).
     mask : bool ndarray, broadcastable to ``speed_m_s``, optional
         Samples that belong to the trip; the others add nothing, auxiliaries included.
+    lengths : int ndarray [drivers], optional
+        2-D input only, without ``mask``: row ``i``'s trip is its first ``lengths[i]`` samples,
+        bit for bit ``trip_energy_kwh(speed_m_s[i, :lengths[i]], ...)``.
 
     Returns
     -------
@@ -203,6 +207,9 @@ def trip_energy_kwh(
         Net battery energy per trip (recuperation subtracted): a float for 1-D input, shape
         [drivers] for 2-D input.
     """
+    if lengths is not None:  # one compiled pass, each row's sum stopping at its length
+        fused, n = prefix_inputs(speed_m_s, accel_m_s2, grade, elevation_m, mask, lengths)
+        return finish_energy_kwh(fused, n, vehicle, step_s)
     speed = np.asarray(speed_m_s, dtype=np.float64)
     if speed.ndim not in (1, 2):
         raise ValueError("speed_m_s must have shape [steps] or [drivers, steps]")
@@ -222,10 +229,7 @@ def trip_energy_kwh(
     fused = None if mask is not None or one_d else kernel_inputs(speed2, accel_m_s2, grade,
                                                                   elevation_m)
     if fused is not None:  # one compiled pass per row, the same bits as the blocks below
-        e = vehicle.electric
-        battery_row_sums(*fused, *power_constants(vehicle, 1.0), e.max_regen_power_kw,
-                         e.regen_efficiency, 1.0 / e.drive_efficiency, e.min_regen_speed_m_s,
-                         e.aux_power_kw, total)
+        return finish_energy_kwh(fused, np.full(rows, steps, dtype=np.int64), vehicle, step_s)
     block = max(1, _BLOCK_ELEMENTS // max(steps, 1))
     buffer = np.empty((min(block, rows) if fused is None else 0, steps), dtype=np.float64)
     for start in range(0, rows if fused is None else 0, block):
@@ -239,6 +243,18 @@ def trip_energy_kwh(
         out.sum(axis=1, out=total[rs])
     energy = total * (step_s / S_PER_H)
     return float(energy[0]) if one_d else energy
+
+
+def finish_energy_kwh(fused: tuple, lengths: np.ndarray, vehicle: ElectricVehicleParameters,
+                      step_s: float) -> np.ndarray:
+    """The compiled path of :func:`trip_energy_kwh`: ``fused`` from ``kernel_inputs``, each row
+    summed over its first ``lengths[i]`` samples."""
+    e = vehicle.electric
+    total = np.empty(lengths.size, dtype=np.float64)
+    battery_row_sums(*fused[:4], lengths, fused[4], *power_constants(vehicle, 1.0),
+                     e.max_regen_power_kw, e.regen_efficiency, 1.0 / e.drive_efficiency,
+                     e.min_regen_speed_m_s, e.aux_power_kw, total)
+    return total * (step_s / S_PER_H)
 
 
 def grid_energy_kwh(battery_energy_kwh: np.ndarray | float, *,

@@ -22,7 +22,7 @@ from typing import Protocol
 
 import numpy as np
 
-from ._fuel_kernel import fuel_row_sums, kernel_inputs, power_constants
+from ._fuel_kernel import fuel_row_sums, kernel_inputs, power_constants, prefix_inputs
 from .power import tractive_power_kw
 
 #: Exact conversion: litres per US gallon.
@@ -147,6 +147,7 @@ def trip_fuel_l(
     grade: np.ndarray | float = 0.0,
     elevation_m: np.ndarray | float = 0.0,
     mask: np.ndarray | None = None,
+    lengths: np.ndarray | None = None,
 ) -> np.ndarray | float:
     """Trip fuel: time integral of the eq. (5) rate over the last (time) axis.
 
@@ -171,12 +172,21 @@ def trip_fuel_l(
     mask : bool ndarray, broadcastable to ``speed_m_s``, optional
         Samples that belong to the trip (e.g. before arrival); the others add no fuel, idle
         included. Default: every sample.
+    lengths : int ndarray [drivers], optional
+        2-D input only, without ``mask``: row ``i``'s trip is its first ``lengths[i]`` samples
+        (whatever the rest hold), bit for bit ``trip_fuel_l(speed_m_s[i, :lengths[i]], ...)``.
 
     Returns
     -------
     float or ndarray [L]
         Fuel per trip: a float for 1-D input, shape [drivers] for 2-D input.
     """
+    if lengths is not None:  # one compiled pass, each row's sums stopping at its length
+        fused, n = prefix_inputs(speed_m_s, accel_m_s2, grade, elevation_m, mask, lengths)
+        sum_p, sum_p2 = np.empty(n.size), np.empty(n.size)
+        fuel_row_sums(*fused[:4], n, fused[4],
+                      *power_constants(vehicle, vehicle.driveline_efficiency), sum_p, sum_p2)
+        return (n * vehicle.alpha0 + vehicle.alpha1 * sum_p + vehicle.alpha2 * sum_p2) * step_s
     speed = np.asarray(speed_m_s, dtype=np.float64)
     if speed.ndim not in (1, 2):
         raise ValueError("speed_m_s must have shape [steps] or [drivers, steps]")
@@ -209,8 +219,8 @@ def trip_fuel_l(
     fused = None if mask is not None or one_d else kernel_inputs(speed2, accel_m_s2, grade,
                                                                   elevation_m)
     if fused is not None:  # one compiled pass per row, the same bits as the blocks below
-        fuel_row_sums(*fused, *power_constants(vehicle, vehicle.driveline_efficiency), sum_p,
-                      sum_p2)
+        fuel_row_sums(*fused[:4], np.full(rows, steps, dtype=np.int64), fused[4],
+                      *power_constants(vehicle, vehicle.driveline_efficiency), sum_p, sum_p2)
     block = max(1, _BLOCK_ELEMENTS // max(steps, 1))
     buffer = np.empty((min(block, rows) if fused is None else 0, steps), dtype=np.float64)
     for start in range(0, rows if fused is None else 0, block):

@@ -188,7 +188,9 @@ class TripReducer:
             self._pending[whole] = False
             if partial.size:
                 if self._pending_rows is None:
-                    self._pending_rows = tuple(np.empty((self.n, chunk.n_rows)) for _ in range(3))
+                    # zeros: the columns past a row's pending steps are read (grade_at) but
+                    # never summed
+                    self._pending_rows = tuple(np.zeros((self.n, chunk.n_rows)) for _ in range(3))
                 for buf, rows in zip(self._pending_rows, (vs, as_, xs)):
                     buf[partial, :width] = rows[partial]
                 self._pending[partial] = True
@@ -206,14 +208,18 @@ class TripReducer:
     def _settle_pending(self, name: str, step_s: float) -> np.ndarray:
         """Consumption to the trip end, with the pending ends summed over their chunk's steps."""
         out = self.fuel_to_end[name].copy()
-        vehicle = self.vehicles[name]
-        for i in np.flatnonzero(self._pending):
-            k = self._pending_steps[i]
-            v, a, x = (buf[i, :k] for buf in self._pending_rows)
-            has = self.trace.has_elevation
-            out[i] = self._pending_sum[name][i] + self.models[name](
-                v, a, step_s, vehicle=vehicle, grade=self.trace.grade_at(x) if has else 0.0,
-                elevation_m=self.trace.elevation_at(x) if has else 0.0)
+        pending = np.flatnonzero(self._pending)
+        if not pending.size:
+            return out
+        # each pending row over its first _pending_steps samples in one call, bit for bit the
+        # model of each row's slice alone (the ``lengths`` of trip_fuel_l / trip_energy_kwh)
+        v, a, x = (buf[pending] for buf in self._pending_rows)
+        has = self.trace.has_elevation
+        part = self.models[name](v, a, step_s, vehicle=self.vehicles[name],
+                                 grade=self.trace.grade_at(x) if has else 0.0,
+                                 elevation_m=self.trace.elevation_at(x) if has else 0.0,
+                                 lengths=self._pending_steps[pending])
+        out[pending] = self._pending_sum[name][pending] + part
         return out
 
     def arrival_rows(self) -> np.ndarray:
