@@ -143,3 +143,35 @@ def test_estimator_exposes_the_fitted_state():
                                atol=1e-15)  # the same standardisation, rounding only
     mean, cov = est.predict(x[:3], return_cov=True)
     assert mean.shape == (3,) and cov.shape == (3, 3)
+
+
+def test_preconditioned_run_past_a_bound_holds_it_and_goes_on_from_its_best_point():
+    """A curved valley whose minimum lies far past the upper bound of its first coordinate
+    (as local traffic's isotropic likelihood runs up its ridge past sigma_f^2's bound): the
+    preconditioned run holds that coordinate at its bound and finds the others' minimum there
+    (by hand: theta_r = c_r - A_rr^-1 A_r0 (hi_0 - c_0)) from the best point it reached."""
+    from scipy.optimize import minimize
+
+    from ecosumo.analysis.gpr import _preconditioned_lbfgsb
+
+    a = np.array([[1.0, 0.9, 0.2], [0.9, 1.0, 0.1], [0.2, 0.1, 2.0]]) * 50.0
+    bounds = np.array([[-9.0, 9.0], [-5.0, 7.0], [-18.0, 2.0]])
+    c = np.array([25.0, -13.3, -4.9])  # 16 past the first bound; at it, the others inside
+    calls = []
+
+    def f(theta):
+        calls.append(np.array(theta))
+        d = np.asarray(theta) - c
+        return 0.5 * d @ a @ d, a @ d
+
+    start = np.array([0.5, 0.2, -5.0])
+    res = _preconditioned_lbfgsb(f, start, a, bounds)
+    rest = c[1:] - np.linalg.solve(a[1:, 1:], a[1:, 0] * (bounds[0, 1] - c[0]))
+    assert res.x[0] == bounds[0, 1]
+    np.testing.assert_allclose(res.x[1:], rest, atol=1e-5)
+    assert all(np.all(t <= bounds[:, 1] + 1.0) for t in calls)  # never evaluated far past it
+    # it went on from where it was, never back to the start (which an earlier version's
+    # hand-over did, climbing the whole way again)
+    assert sum(np.array_equal(t, start) for t in calls) == 1
+    plain = minimize(f, start, jac=True, method="L-BFGS-B", bounds=bounds)
+    np.testing.assert_allclose(plain.x, res.x, atol=1e-5)

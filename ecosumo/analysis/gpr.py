@@ -435,10 +435,11 @@ def _preconditioned_lbfgsb(objective, theta0: np.ndarray, hess: np.ndarray,
     hyperparameters at a bound (sigma_f^2 = 1e4 happens) are held there and the others
     optimised; one the optimum crosses is held at that bound next, one whose gradient no longer
     presses against its bound (Karush-Kuhn-Tucker) is released, and the run is repeated from
-    there. After ``attempts`` such runs, after a run that fails (30 evaluations at most) or
-    heads more than 1 (in log units) past a bound, or with a Hessian that is not positive
-    definite on the free hyperparameters, L-BFGS-B runs on theta with its bounds from the last
-    point inside them. The same local maximum of the same likelihood, to ``tolerance`` in
+    there; one a run heads more than 1 (in log units) past is held at that bound, the others
+    taken from the best point inside the bounds so far. After ``attempts`` such runs, after a
+    run that fails (30 evaluations at most), or with a Hessian that is not positive definite on
+    the free hyperparameters, L-BFGS-B runs on theta with its bounds from the best point inside
+    them. The same local maximum of the same likelihood, to ``tolerance`` in
     Eq. (19) if given (else, and in the hand-over run, to scipy's default tolerance).
     """
     lo, hi = bounds[:, 0], bounds[:, 1]
@@ -447,6 +448,7 @@ def _preconditioned_lbfgsb(objective, theta0: np.ndarray, hess: np.ndarray,
     held_lo, held_hi = theta <= lo + 1e-6, theta >= hi - 1e-6
     theta = np.where(held_lo, lo, np.where(held_hi, hi, theta))
     spent = 0
+    best = {"f": np.inf, "theta": theta}  # the lowest point inside the bounds evaluated
     for _ in range(attempts):
         free = ~(held_lo | held_hi)
         if not free.any():
@@ -461,10 +463,12 @@ def _preconditioned_lbfgsb(objective, theta0: np.ndarray, hess: np.ndarray,
             t = start.copy()
             t[free] += c @ z
             if np.any(t < lo - 1.0) or np.any(t > hi + 1.0):  # far past a bound (e^1):
-                raise _LeftBounds  # the optimum is on it, L-BFGS-B with bounds finds it
+                raise _LeftBounds(t)  # the optimum is on it: held there next
             last["n"] = last.get("n", 0) + 1
             f, g = objective(t)
             last["g"] = g
+            if f < best["f"] and np.all(t >= lo) and np.all(t <= hi):
+                best["f"], best["theta"] = f, t
             return f, c.T @ g[free]
 
         options = {"maxfun": 30}
@@ -474,9 +478,15 @@ def _preconditioned_lbfgsb(objective, theta0: np.ndarray, hess: np.ndarray,
         try:
             res = minimize(in_z, np.zeros(int(free.sum())), jac=True, method="L-BFGS-B",
                            options=options)
-        except _LeftBounds:
+        except _LeftBounds as away:
+            # hold the hyperparameters it headed past at their bounds, the others from the
+            # best point inside the bounds so far (on local traffic's isotropic fit: up the
+            # ridge to sigma_f^2's bound), and run again
             spent += last.get("n", 0)
-            break
+            t = away.args[0]
+            held_lo, held_hi = held_lo | (t < lo - 1.0), held_hi | (t > hi + 1.0)
+            theta = np.where(held_lo, lo, np.where(held_hi, hi, best["theta"]))
+            continue
         spent += int(res.nfev)
         if not res.success:  # e.g. off along the ridge to sigma_f, l -> inf: bounds needed
             break
@@ -491,6 +501,8 @@ def _preconditioned_lbfgsb(objective, theta0: np.ndarray, hess: np.ndarray,
         theta = np.clip(new, lo, hi)
         held_lo, held_hi = (held_lo | out_lo) & ~release, (held_hi | out_hi) & ~release
         theta = np.where(held_lo, lo, np.where(held_hi, hi, theta))
+    if best["f"] < objective(theta)[0]:  # from the best point inside the bounds so far
+        theta = best["theta"]
     res = minimize(objective, theta, jac=True, method="L-BFGS-B", bounds=bounds)
     res.nfev += spent
     return res
