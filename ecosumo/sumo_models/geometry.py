@@ -54,6 +54,12 @@ def vehicle_slope_deg(shape: LaneShape, front_pos_m, length_m: float) -> np.ndar
     from ecosumo.sumo_models._hbefa_kernel import chord_slopes  # numba kernel, on first use
 
     front = np.asarray(front_pos_m, dtype=float)
+    z, x = np.asarray(shape.z_m), np.asarray(shape.x_m)
+    if (z.size > 1 and np.all(z == z[0]) and np.all(x[1:] != x[:-1])
+            and np.isfinite(front).all()):
+        # a level lane (every commute without elevation): the kernel's z_front - z_back is
+        # exactly 0 and atan2(+0, |dx|) is +0 for every position; no need to walk the shape
+        return np.zeros(front.shape)
     rows = np.ascontiguousarray(front.reshape(-1, front.shape[-1]) if front.ndim else
                                 front.reshape(1, 1))
     return chord_slopes(shape.x_m, shape.z_m, shape.length_m, rows,
