@@ -88,10 +88,10 @@ def pairwise_sum(a, lo, n):
 @njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _power_row(speed, accel, grade, elevation, i, n, flat, aero_n, roll_c1, roll_c2, mg, inertia,
                inv_eta, out):
-    """The first ``n`` values of one row of ``tractive_power_kw`` into ``out``: the operations of its array path
-    (``C_h aero``, ``* v``, ``+ roll c1``, ``* v``, ``+ roll c2``, ``+ G m g``, ``+ 1.04 m a``,
-    ``* v``, ``* 1/(3600 eta)``, v in km/h). ``flat``: grade 0 and C_h 1 (elevation 0), as the
-    scalar path computes them."""
+    """The first ``n`` values of row ``i`` of ``tractive_power_kw`` into ``out``: the operations
+    of its array path (``C_h aero``, ``* v``, ``+ roll c1``, ``* v``, ``+ roll c2``, ``+ G m g``,
+    ``+ 1.04 m a``, ``* v``, ``* 1/(3600 eta)``, v in km/h). ``flat``: grade 0 and C_h 1
+    (elevation 0), as the scalar path computes them."""
     for c in range(n):
         vk = speed[i, c] * 3.6  # KMH_PER_M_S
         if flat:
