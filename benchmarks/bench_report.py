@@ -1,7 +1,7 @@
 """CPU time of the HTML report of one results folder, part by part (issue 22).
 
 Run by hand (not in CI):
-    .venv/bin/python benchmarks/bench_report.py DIR [--before REV] [--repeats 3] [--pool 2]
+    .venv/bin/python benchmarks/bench_report.py DIR [--before REV] [--repeats 3] [--pool 2] [--cli]
 
 DIR is a finished results folder, e.g. of ``ecosumo run paper --engine fast --out DIR``. The
 report of a copy of DIR (DIR itself is not touched) is written with
@@ -20,6 +20,8 @@ drawing (matplotlib's ``FigureCanvasAgg.draw``) and the PNG (encoding and writin
 over the repeats (the machine is shared: the least disturbed run). PNG sizes are this
 checkout's. The last row is the report as a study writes it, on the study's worker pool
 (``--pool N``, CHILD_POOL): each worker imports matplotlib and reads the traces it draws.
+With ``--cli``, two rows more: the command ``ecosumo report DIR`` as a user runs it, its wall
+time and the CPU of its process tree (its own figure workers included).
 """
 
 from __future__ import annotations
@@ -135,6 +137,26 @@ def _child(code: str, package_root: Path, folder: Path, *args: str) -> dict:
     return r
 
 
+def run_cli(package_root: Path, folder: Path) -> tuple[float, float]:
+    """Wall and tree CPU seconds of the command ``ecosumo report folder`` with the package at
+    ``package_root`` (its own figure pool: forked workers since issue 22's sixth round)."""
+    import resource
+    import time
+
+    def tree_cpu() -> float:
+        r = resource.getrusage(resource.RUSAGE_CHILDREN)
+        return r.ru_utime + r.ru_stime
+
+    env = {**os.environ, "PYTHONPATH": str(package_root)}
+    c0, t0 = tree_cpu(), time.perf_counter()
+    proc = subprocess.run([sys.executable, "-m", "ecosumo.cli", "report", str(folder)], env=env,
+                          cwd=package_root, capture_output=True, text=True, check=False)
+    wall, cpu = time.perf_counter() - t0, tree_cpu() - c0
+    if proc.returncode:
+        raise SystemExit(f"ecosumo report with {package_root} failed:\n{proc.stderr[-3000:]}")
+    return wall, cpu
+
+
 def run_once(package_root: Path, folder: Path) -> dict:
     """One fresh process writing the report of ``folder`` with the package at ``package_root``
     (CHILD): CPU seconds per part."""
@@ -170,6 +192,8 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--pool", type=int, default=2, metavar="N",
                         help="also write it on a study's pool of N workers (0: not)")
+    parser.add_argument("--cli", action="store_true",
+                        help="also time the command `ecosumo report DIR` (wall and tree CPU)")
     args = parser.parse_args()
     if not (args.folder / "manifest.json").exists():
         raise SystemExit(f"{args.folder} is not a results folder (no manifest.json): run "
@@ -190,6 +214,10 @@ def main() -> None:
                 if args.pool:
                     runs[label][-1][f"report on a study's pool of {args.pool} (tree CPU)"] = (
                         run_pool(root, copies[label], args.pool))
+                if args.cli:
+                    wall, cpu = run_cli(root, copies[label])
+                    runs[label][-1]["`ecosumo report DIR` (WALL s)"] = wall
+                    runs[label][-1]["`ecosumo report DIR` (tree CPU)"] = cpu
                 print(f"run {i + 1}/{args.repeats}, {label}: "
                       f"{runs[label][-1]['report, total (warm_up + write_report)']:.2f} CPU s",
                       file=sys.stderr)

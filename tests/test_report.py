@@ -525,3 +525,30 @@ def test_an_embedded_figure_is_the_png_inside_the_page():
     png = base64.b64decode(src.group(1))
     assert png == F.png_bytes(fig)  # the same drawing as a figure file of the report
     assert png[:8] == PNG_MAGIC and int.from_bytes(png[16:20], "big") == 2 * F.DPI
+
+
+@pytest.mark.slow
+def test_forked_figure_workers_draw_the_pictures_this_process_draws(quick_dir, tmp_path,
+                                                                    monkeypatch):
+    """``ecosumo report``'s own pool forks its workers from the report's process (they inherit
+    its modules; the test process may hold other threads, so can_fork is pinned as in the CLI's
+    one-thread process): every figure is the same PNG, byte for byte, as drawn in-process."""
+    import shutil
+
+    from ecosumo.report import html
+
+    monkeypatch.setattr("ecosumo.study.pool.can_fork", lambda: True)
+    pools = []
+    figure_pool = html._figure_pool
+    monkeypatch.setattr(html, "_figure_pool", lambda n: pools.append(figure_pool(n)) or pools[-1])
+    drawn = {}
+    for workers in (1, 2):
+        folder = tmp_path / f"w{workers}"
+        shutil.copytree(quick_dir, folder)
+        shutil.rmtree(folder / "figures", ignore_errors=True)
+        write_report(folder, workers=workers)
+        drawn[workers] = {p.name: p.read_bytes() for p in (folder / "figures").glob("*.png")}
+    assert pools[0] is None and pools[1].forked is True  # 1: in this process; 2: forked
+    assert drawn[1] and drawn[1].keys() == drawn[2].keys()
+    for name in drawn[1]:
+        assert drawn[1][name] == drawn[2][name], name

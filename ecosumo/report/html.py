@@ -85,7 +85,12 @@ SECTIONS = (
 def _figure_pool(workers: int | None):
     """Worker processes that draw the figures (None for one worker: draw in this process).
 
-    Started first, so that they import matplotlib while this process reads the results.
+    On Linux forked from this process at the first figure, after it imported matplotlib
+    (``WorkerPool(inherit=True)``): they inherit the results' modules instead of importing
+    them each: ``ecosumo report`` on a paper.toml folder 4.59 -> 3.76 s wall, 8.21 -> 6.33
+    CPU-s against spawned workers (``benchmarks/bench_report.py DIR --before REV --cli``, the
+    smallest of 4 alternating runs; issue 22). Elsewhere, or when another thread runs, spawned
+    now, importing matplotlib while this process reads the results.
     """
     if workers is None:
         workers = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (
@@ -93,7 +98,7 @@ def _figure_pool(workers: int | None):
     workers = max(1, min(int(workers), MAX_FIGURE_WORKERS))
     if workers == 1:
         return None
-    return WorkerPool(workers, prepare=F.warm_up, start=True)
+    return WorkerPool(workers, prepare=F.warm_up, start=True, inherit=True)
 
 
 def write_report(out_dir: Path, *, workers: int | None = None, pool=None) -> Path:
