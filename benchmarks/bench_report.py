@@ -29,10 +29,12 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import resource
 import shutil
 import subprocess
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -140,9 +142,6 @@ def _child(code: str, package_root: Path, folder: Path, *args: str) -> dict:
 def run_cli(package_root: Path, folder: Path) -> tuple[float, float]:
     """Wall and tree CPU seconds of the command ``ecosumo report folder`` with the package at
     ``package_root`` (its own figure pool: forked workers since issue 22's sixth round)."""
-    import resource
-    import time
-
     def tree_cpu() -> float:
         r = resource.getrusage(resource.RUSAGE_CHILDREN)
         return r.ru_utime + r.ru_stime

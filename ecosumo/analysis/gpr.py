@@ -501,7 +501,7 @@ def _preconditioned_lbfgsb(objective, theta0: np.ndarray, hess: np.ndarray,
         theta = np.clip(new, lo, hi)
         held_lo, held_hi = (held_lo | out_lo) & ~release, (held_hi | out_hi) & ~release
         theta = np.where(held_lo, lo, np.where(held_hi, hi, theta))
-    if best["f"] < objective(theta)[0]:  # from the best point inside the bounds so far
+    if np.isfinite(best["f"]):  # from the best point inside the bounds evaluated so far
         theta = best["theta"]
     res = minimize(objective, theta, jac=True, method="L-BFGS-B", bounds=bounds)
     res.nfev += spent

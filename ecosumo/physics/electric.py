@@ -231,8 +231,8 @@ def trip_energy_kwh(
     if fused is not None:  # one compiled pass per row, the same bits as the blocks below
         return finish_energy_kwh(fused, np.full(rows, steps, dtype=np.int64), vehicle, step_s)
     block = max(1, _BLOCK_ELEMENTS // max(steps, 1))
-    buffer = np.empty((min(block, rows) if fused is None else 0, steps), dtype=np.float64)
-    for start in range(0, rows if fused is None else 0, block):
+    buffer = np.empty((min(block, rows), steps), dtype=np.float64)
+    for start in range(0, rows, block):
         rs = slice(start, min(start + block, rows))
         out = buffer[: rs.stop - start]
         wheel_power_kw(speed2[rs], accel2[rs], vehicle=vehicle, grade=grade2[rs],

@@ -183,10 +183,7 @@ def trip_fuel_l(
     """
     if lengths is not None:  # one compiled pass, each row's sums stopping at its length
         fused, n = prefix_inputs(speed_m_s, accel_m_s2, grade, elevation_m, mask, lengths)
-        sum_p, sum_p2 = np.empty(n.size), np.empty(n.size)
-        fuel_row_sums(*fused[:4], n, fused[4],
-                      *power_constants(vehicle, vehicle.driveline_efficiency), sum_p, sum_p2)
-        return (n * vehicle.alpha0 + vehicle.alpha1 * sum_p + vehicle.alpha2 * sum_p2) * step_s
+        return finish_fuel_l(fused, n, vehicle, step_s)
     speed = np.asarray(speed_m_s, dtype=np.float64)
     if speed.ndim not in (1, 2):
         raise ValueError("speed_m_s must have shape [steps] or [drivers, steps]")
@@ -219,11 +216,10 @@ def trip_fuel_l(
     fused = None if mask is not None or one_d else kernel_inputs(speed2, accel_m_s2, grade,
                                                                   elevation_m)
     if fused is not None:  # one compiled pass per row, the same bits as the blocks below
-        fuel_row_sums(*fused[:4], np.full(rows, steps, dtype=np.int64), fused[4],
-                      *power_constants(vehicle, vehicle.driveline_efficiency), sum_p, sum_p2)
+        return finish_fuel_l(fused, np.full(rows, steps, dtype=np.int64), vehicle, step_s)
     block = max(1, _BLOCK_ELEMENTS // max(steps, 1))
-    buffer = np.empty((min(block, rows) if fused is None else 0, steps), dtype=np.float64)
-    for start in range(0, rows if fused is None else 0, block):
+    buffer = np.empty((min(block, rows), steps), dtype=np.float64)
+    for start in range(0, rows, block):
         stop = min(start + block, rows)
         out = buffer[: stop - start]
 
@@ -244,9 +240,24 @@ def trip_fuel_l(
         out.sum(axis=1, out=sum_p[start:stop])
         out *= out
         out.sum(axis=1, out=sum_p2[start:stop])
-    # Eq. (5) integrated: sum_i (a0 + a1 P+_i + a2 P+_i^2) dt
-    fuel = (counts * vehicle.alpha0 + vehicle.alpha1 * sum_p + vehicle.alpha2 * sum_p2) * step_s
+    fuel = _integrated(counts, sum_p, sum_p2, vehicle, step_s)
     return float(fuel[0]) if one_d else fuel
+
+
+def finish_fuel_l(fused: tuple, lengths: np.ndarray, vehicle: VehicleParameters,
+                  step_s: float) -> np.ndarray:
+    """The compiled path of :func:`trip_fuel_l`: ``fused`` from ``kernel_inputs``, each row
+    summed over its first ``lengths[i]`` samples."""
+    sum_p, sum_p2 = np.empty(lengths.size), np.empty(lengths.size)
+    fuel_row_sums(*fused[:4], lengths, fused[4],
+                  *power_constants(vehicle, vehicle.driveline_efficiency), sum_p, sum_p2)
+    return _integrated(lengths, sum_p, sum_p2, vehicle, step_s)
+
+
+def _integrated(counts, sum_p, sum_p2, vehicle: VehicleParameters, step_s: float) -> np.ndarray:
+    """Eq. (5) integrated from its per-row sums: sum_i (a0 + a1 P+_i + a2 P+_i^2) dt, over
+    ``counts`` samples per row."""
+    return (counts * vehicle.alpha0 + vehicle.alpha1 * sum_p + vehicle.alpha2 * sum_p2) * step_s
 
 
 def fuel_economy_mpg(distance_m: np.ndarray | float, fuel_l: np.ndarray | float):
