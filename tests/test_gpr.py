@@ -175,3 +175,81 @@ def test_preconditioned_run_past_a_bound_holds_it_and_goes_on_from_its_best_poin
     assert sum(np.array_equal(t, start) for t in calls) == 1
     plain = minimize(f, start, jac=True, method="L-BFGS-B", bounds=bounds)
     np.testing.assert_allclose(plain.x, res.x, atol=1e-5)
+
+
+def test_the_fit_keeps_its_own_evaluation_at_the_optimum():
+    """alpha, beta_hat and Eq. (19) come from the fit's evaluation at its optimum (not computed
+    again): equal to rounding to the posterior computed afresh there (numpy's Ky, scipy's
+    Cholesky); the factor, made only when asked, is that posterior's bit for bit; the Hessian
+    from the fit's own gradient is the one from a fresh evaluation, bit for bit."""
+    import dataclasses
+
+    from ecosumo.analysis.gpr import likelihood_hessian
+    from ecosumo.analysis.gpr_likelihood import basis_matrix, matern52_ky, posterior
+
+    x, y = _problem()
+    for ard in (False, True):
+        model = fit_gpr(x, y, ard=ard)
+        assert model.gradient_ is not None and model._factor is None  # nothing made twice
+        y_std = (y - model.y_mean) / model.y_scale
+        post = posterior(matern52_ky(model.X_train_, model.theta_, ard), y_std,
+                         basis_matrix(model.X_train_, model.basis))
+        np.testing.assert_allclose(model.alpha_, post.alpha, rtol=1e-9, atol=1e-9)
+        np.testing.assert_allclose(model.beta_standardized, post.beta, rtol=1e-9, atol=1e-12)
+        assert model.log_marginal_likelihood == pytest.approx(
+            post.lml - y.size * np.log(model.y_scale), rel=1e-12)
+        np.testing.assert_array_equal(model.L_, post.chol)
+        fresh = dataclasses.replace(model, gradient_=None)
+        np.testing.assert_array_equal(likelihood_hessian(model, y),
+                                      likelihood_hessian(fresh, y))
+        other = y[::-1].copy()  # other outputs: the fit's gradient does not apply to them
+        np.testing.assert_array_equal(likelihood_hessian(model, other),
+                                      likelihood_hessian(fresh, other))
+
+
+def _noisy_valley(noise: float):
+    """A quadratic of large curvature (as Eq. (19)'s near an optimum) plus a rounding-like error
+    in f only, deterministic and uncorrelated from point to point (a hash of x's bytes); the
+    exact gradient. Near the minimum the gain a step can make falls below that error."""
+    import hashlib
+
+    h, c = np.diag([480.0, 30.0]), np.array([0.3, -0.2])
+    calls = []
+
+    def f(x):
+        x = np.array(x, dtype=float)
+        calls.append(x)
+        u = int.from_bytes(hashlib.blake2b(x.tobytes(), digest_size=8).digest(), "little")
+        d = x - c
+        return 0.5 * d @ h @ d + noise * u / 2.0 ** 64, h @ d
+
+    return f, c, calls
+
+
+def test_a_run_probing_below_its_objectives_rounding_ends_at_its_best_point():
+    """scipy's L-BFGS-B, asked for 2.2e-9 in f, cannot get it from an objective rounded at
+    1e-7: its line search probes ever smaller steps around the minimum. ``_lbfgsb`` ends
+    there, at the best point evaluated, as good as scipy's end to the rounding and as close
+    to the minimum as the rounding resolves; a run that does not stall is scipy's, unchanged."""
+    from scipy.optimize import minimize
+
+    from ecosumo.analysis.gpr import STALL_CALLS, STALL_STEP, _lbfgsb
+
+    f, c, calls = _noisy_valley(1e-7)
+    x0 = np.array([2.0, 1.5])
+    plain = minimize(f, x0, jac=True, method="L-BFGS-B")
+    plain_calls = len(calls)
+    assert plain_calls >= 30  # the premise: scipy spends its line searches on the rounding
+    calls.clear()
+    res = _lbfgsb(f, x0)
+    assert res.success and res.message == "stalled at the resolution of Eq. (19)"
+    assert res.nfev == len(calls) <= plain_calls - 10
+    values = [f(t)[0] for t in calls[:res.nfev]]
+    assert res.fun == min(values) and np.array_equal(res.x, calls[int(np.argmin(values))])
+    last = calls[res.nfev - STALL_CALLS:res.nfev]
+    assert all(np.max(np.abs(t - res.x)) <= STALL_STEP for t in last)  # probed around it
+    assert res.fun <= plain.fun + 1e-7  # as good as scipy's end, to the rounding
+    np.testing.assert_allclose(res.x, c, atol=np.sqrt(2 * 1e-7 / 30.0))  # what 1e-7 resolves
+    clean, _, _ = _noisy_valley(0.0)
+    a, b = minimize(clean, x0, jac=True, method="L-BFGS-B"), _lbfgsb(clean, x0)
+    assert np.array_equal(a.x, b.x) and a.nfev == b.nfev and a.message == b.message

@@ -39,18 +39,19 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.linalg import solve_triangular
-from scipy.optimize import minimize
+from scipy.linalg import cholesky, solve_triangular
+from scipy.optimize import OptimizeResult, minimize
 from sklearn.base import BaseEstimator, RegressorMixin
 from sklearn.exceptions import NotFittedError
 from sklearn.gaussian_process.kernels import Kernel
 from threadpoolctl import threadpool_limits
 
 from ecosumo.analysis.gpr_likelihood import (BASES, FastObjective, as_matrix, basis_matrix,
-                                             make_kernel, matern52_ky, posterior)
+                                             JITTER, Posterior, make_kernel, matern52_ky,
+                                             posterior)
 from ecosumo.errors import InputError
 
 
@@ -95,9 +96,17 @@ class GPRModel:
         The training inputs, standardised (:meth:`standardize`).
     L_ : ndarray, shape (n, n)
         Lower Cholesky factor of Ky = K + (sigma^2 + jitter) I at the fitted hyperparameters
-        (standardised units).
+        (standardised units). Factorised when first asked for (Eq. (21)'s variance, a
+        leave-one-out): the mean needs only ``alpha_``, which the fit's own evaluation at the
+        optimum found (issue 22: nothing computed twice).
     alpha_ : ndarray, shape (n,)
         ``Ky^-1 (y_std - H beta_hat)``, the weights of Eq. (21) (standardised units).
+    theta_ : ndarray
+        The fitted log-hyperparameters exactly as optimised (``kernel.theta`` is them after an
+        exp and a log).
+    gradient_ : ndarray or None
+        The gradient of -Eq. (19) there, from the fit's evaluation (None without one):
+        :func:`likelihood_hessian` starts from it.
     """
 
     basis: str
@@ -116,8 +125,26 @@ class GPRModel:
     fit_time_s: float
     feature_names: tuple[str, ...]
     X_train_: np.ndarray
-    L_: np.ndarray
     alpha_: np.ndarray
+    theta_: np.ndarray
+    gradient_: np.ndarray | None = None
+    _factor: np.ndarray | None = field(default=None, repr=False)
+    _y_std: np.ndarray | None = field(default=None, repr=False)  # the standardised outputs
+
+    @property
+    def L_(self) -> np.ndarray:
+        """The lower Cholesky factor of Ky at ``theta_`` (the class docstring), computed once."""
+        if self._factor is None:
+            k_y = matern52_ky(self.X_train_, self.theta_, self.ard)
+            k_y[np.diag_indices_from(k_y)] += JITTER
+            try:
+                factor = cholesky(k_y, lower=True, check_finite=False)
+            except np.linalg.LinAlgError:
+                raise InputError("fit_gpr", "covariance matrix not positive definite at the "
+                                 "optimum", "remove duplicated drivers or raise the noise "
+                                 "bound") from None
+            object.__setattr__(self, "_factor", factor)  # frozen: set once, here
+        return self._factor
 
     def standardize(self, x) -> np.ndarray:
         """Inputs in original units, (n_new, d) or (n_new,) for d = 1, in the standardised
@@ -345,16 +372,19 @@ def _fit_gpr(x, y, *, basis: str, ard: bool, n_restarts: int, seed: int,
                                              n * np.asarray(hessian, float), bounds,
                                              tolerance=None if from_pilot else LML_TOLERANCE)
             else:
-                res = minimize(objective, start, jac=True, method="L-BFGS-B",
-                               bounds=bounds)  # Eq. (18)
+                res = _lbfgsb(objective, start, bounds=bounds)  # Eq. (18)
             if best is None or res.fun < best.fun:
                 best = res
         theta = best.x
+        found = objective.at(theta)  # L-BFGS-B returns a point it evaluated
         del objective  # its n x n buffers, before the posterior's
     else:
-        theta = first
+        theta, found = first, None
     kernel = kernel0.clone_with_theta(theta)
-    post = posterior(matern52_ky(x_std, theta, ard), y_std, h)
+    if found is not None:  # Eq. (19), beta_hat and alpha as evaluated there; L_ on demand
+        post = Posterior(lml=found.lml, chol=None, beta=found.beta, alpha=found.alpha)
+    else:
+        post = posterior(matern52_ky(x_std, theta, ard), y_std, h)
     if post is None:
         raise InputError("fit_gpr", "covariance matrix not positive definite at the optimum",
                          "remove duplicated drivers or raise the noise bound")
@@ -385,8 +415,11 @@ def _fit_gpr(x, y, *, basis: str, ard: bool, n_restarts: int, seed: int,
         fit_time_s=time.perf_counter() - t0,
         feature_names=tuple(feature_names),
         X_train_=x_std,
-        L_=post.chol,
         alpha_=post.alpha,
+        theta_=np.array(theta, dtype=float),
+        gradient_=None if found is None else found.gradient,
+        _factor=post.chol,
+        _y_std=y_std,
     )
 
 
@@ -406,6 +439,53 @@ class _LastCall:
 
 class _LeftBounds(Exception):
     """A preconditioned run heading far past a bound (``_preconditioned_lbfgsb``)."""
+
+
+#: A likelihood evaluation within this of the run's best point (max over the coordinates L-BFGS-B
+#: steps in: log-hyperparameters, or the whitened z of ``_preconditioned_lbfgsb``) that does not
+#: improve on it by more than Eq. (19)'s rounding is a stall; STALL_CALLS of them in a row end
+#: the run at its best point (:func:`_lbfgsb`).
+STALL_STEP = 1e-6
+STALL_CALLS = 3
+
+
+class _Stalled(Exception):
+    """An L-BFGS-B run probing below the resolution of Eq. (19) (:func:`_lbfgsb`)."""
+
+
+def _lbfgsb(fun, x0: np.ndarray, **kwargs):
+    """``scipy.optimize.minimize(fun, x0, jac=True, method="L-BFGS-B", **kwargs)``, ended at its
+    best point once its line search only probes the rounding of Eq. (19).
+
+    Near an optimum on a bound, or where the likelihood's curvature is large, the last
+    predicted gain of an iteration (~1e-7 in Eq. (19) at n = 1,000) is as small as the rounding
+    of Eq. (19) itself; scipy's relative tolerance (2.2e-9 of |Eq. (19)|, ~1e-6) then cannot be
+    met by an accepted step, and its line search went on probing steps of 1e-11 to 1e-14 around
+    the same point until it failed: up to 46 of a fit's 60 evaluations on paper.toml (issue 22).
+    Here STALL_CALLS evaluations in a row within STALL_STEP of the best point, none better by
+    more than 1e-9 of |Eq. (19)|, end the run there as converged: the point it would have
+    returned, to 1e-6 in x. Runs that do not stall are untouched.
+    """
+    best = {"f": np.inf, "x": None, "g": None, "stalls": 0, "calls": 0}
+
+    def watched(x):
+        f, g = fun(x)
+        best["calls"] += 1
+        near = best["x"] is not None and np.max(np.abs(x - best["x"])) <= STALL_STEP
+        gain = best["f"] - f
+        best["stalls"] = best["stalls"] + 1 if near and gain <= 1e-9 * max(1.0, abs(f)) else 0
+        if f < best["f"]:
+            best.update(f=f, x=np.array(x, dtype=float), g=np.array(g, dtype=float))
+        if best["stalls"] >= STALL_CALLS:
+            raise _Stalled
+        return f, g
+
+    try:
+        return minimize(watched, x0, jac=True, method="L-BFGS-B", **kwargs)
+    except _Stalled:
+        return OptimizeResult(x=best["x"], fun=best["f"], jac=best["g"], nfev=best["calls"],
+                              nit=0, success=True, status=0,
+                              message="stalled at the resolution of Eq. (19)")
 
 
 #: Where the cross-validation folds' preconditioned L-BFGS-B runs (:func:`_preconditioned_lbfgsb`
@@ -476,8 +556,7 @@ def _preconditioned_lbfgsb(objective, theta0: np.ndarray, hess: np.ndarray,
             f_start = abs(objective(start)[0])  # remembered: L-BFGS-B's first call
             options.update(ftol=tolerance / max(1.0, f_start), gtol=np.sqrt(2.0 * tolerance))
         try:
-            res = minimize(in_z, np.zeros(int(free.sum())), jac=True, method="L-BFGS-B",
-                           options=options)
+            res = _lbfgsb(in_z, np.zeros(int(free.sum())), options=options)
         except _LeftBounds as away:
             # hold the hyperparameters it headed past at their bounds, the others from the
             # best point inside the bounds so far (on local traffic's isotropic fit: up the
@@ -503,7 +582,7 @@ def _preconditioned_lbfgsb(objective, theta0: np.ndarray, hess: np.ndarray,
         theta = np.where(held_lo, lo, np.where(held_hi, hi, theta))
     if np.isfinite(best["f"]):  # from the best point inside the bounds evaluated so far
         theta = best["theta"]
-    res = minimize(objective, theta, jac=True, method="L-BFGS-B", bounds=bounds)
+    res = _lbfgsb(objective, theta, bounds=bounds)
     res.nfev += spent
     return res
 
@@ -517,12 +596,16 @@ def likelihood_hessian(model: "GPRModel", y, eps: float = 1e-4) -> np.ndarray:
     hyperparameter, at the fit's n); what :func:`fit_gpr`'s ``hessian`` expects for folds of
     the same data (it multiplies by the fold's n).
     """
-    theta = np.asarray(model.kernel.theta, float)
+    theta = model.theta_
     h = basis_matrix(model.X_train_, model.basis)
     y_std = (np.asarray(y, dtype=float) - model.y_mean) / model.y_scale
     with threadpool_limits(limits=1, user_api="blas"):
         objective = FastObjective(model.X_train_, y_std, h, model.ard)
-        _, g0 = objective(theta)
+        # the fit's own gradient at its optimum if it was fitted on these y (one evaluation of
+        # the n x n likelihood fewer)
+        fitted_on_y = model._y_std is not None and np.array_equal(y_std, model._y_std)
+        g0 = (model.gradient_ if model.gradient_ is not None and fitted_on_y
+              else objective(theta)[1])
         hess = np.empty((theta.size, theta.size))
         for k in range(theta.size):
             step = np.zeros_like(theta)
@@ -592,9 +675,13 @@ class GPRFuelRegressor(RegressorMixin, BaseEstimator):
         self.log_marginal_likelihood_ = model.log_marginal_likelihood
         self.n_features_in_ = int(model.x_mean.size)
         self.X_train_ = model.X_train_
-        self.L_ = model.L_
         self.alpha_ = model.alpha_
         return self
+
+    @property
+    def L_(self) -> np.ndarray:
+        """The fitted model's Cholesky factor (:attr:`GPRModel.L_`, factorised when asked)."""
+        return self.model_.L_
 
     def predict(self, X, return_std: bool = False, return_cov: bool = False):
         """Eq. (21) at X (see :meth:`GPRModel.predict`)."""

@@ -5,7 +5,10 @@ factor of Ky. Three callers hand it their Ky:
 
 * :class:`FastObjective`: what L-BFGS-B maximises in ``fit_gpr``, with its gradient (Ky and the
   gradient traces by the numba passes of :mod:`ecosumo.analysis._gpr_kernel`, LAPACK between);
-* :func:`posterior`: the fitted state at the optimum (Ky by :func:`matern52_ky`, numpy);
+  it keeps each evaluation, so the fitted state at the optimum (Eq. (19), beta_hat, alpha, the
+  gradient) is the evaluation that found it, not a second computation;
+* :func:`posterior`: the state at hyperparameters given without an optimisation (Ky by
+  :func:`matern52_ky`, numpy), and the Cholesky factor a fitted model makes when asked;
 * :func:`profiled_log_marginal_likelihood`: at a scikit-learn kernel's hyperparameters (Ky by
   scikit-learn), the public reference.
 
@@ -187,6 +190,14 @@ class FastObjective:
         self.k = np.zeros((n, n), order="F")  # potrf works in place on a Fortran array
         self.su = np.empty((n, n))
         self.e = np.empty((n, n))
+        #: every evaluation (theta's bytes -> :class:`Evaluation`): the fit's state at the
+        #: optimum L-BFGS-B returns is one of them, not computed again (:meth:`at`)
+        self.seen: dict[bytes, Evaluation] = {}
+
+    def at(self, theta: np.ndarray) -> "Evaluation | None":
+        """What the evaluation at exactly ``theta`` found (None if it was not evaluated or Ky
+        was not positive definite there)."""
+        return self.seen.get(np.asarray(theta, dtype=float).tobytes())
 
     def __call__(self, theta: np.ndarray) -> tuple[float, np.ndarray]:
         signal_var, noise_var = np.exp(theta[0]), np.exp(theta[-1])
@@ -202,7 +213,7 @@ class FastObjective:
         def solve(b: np.ndarray) -> np.ndarray:  # Ky^-1 b from the factor in place
             return lapack.dpotrs(chol, b, lower=0)[0]
 
-        lml, _, alpha = profiled_likelihood(solve, np.diag(chol), self.y, self.h)
+        lml, beta, alpha = profiled_likelihood(solve, np.diag(chol), self.y, self.h)
         k_inv, info = lapack.dpotri(chol, lower=0, overwrite_c=1)  # upper of F = lower of C
         if info != 0:
             return 1e25, np.zeros_like(theta)
@@ -210,7 +221,19 @@ class FastObjective:
         _gpr_kernel.gradient_sums(self.x, inv_length, signal_var, self.su, self.e, k_inv.T,
                                   alpha, self.ard, grad[:-1])
         grad[-1] = 0.5 * noise_var * (alpha @ alpha - np.trace(k_inv))  # G = sigma^2 I
+        self.seen[np.asarray(theta, dtype=float).tobytes()] = Evaluation(lml, beta, alpha, -grad)
         return -lml, -grad
+
+
+@dataclass(frozen=True, eq=False)
+class Evaluation:
+    """One :class:`FastObjective` evaluation: Eq. (19) at beta_hat, beta_hat, alpha =
+    Ky^-1 (y - H beta_hat) and the gradient of -Eq. (19) (standardised units)."""
+
+    lml: float
+    beta: np.ndarray
+    alpha: np.ndarray
+    gradient: np.ndarray
 
 
 def profiled_log_marginal_likelihood(kernel: Kernel, x_std: np.ndarray, y_std: np.ndarray,
