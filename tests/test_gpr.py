@@ -253,3 +253,55 @@ def test_a_run_probing_below_its_objectives_rounding_ends_at_its_best_point():
     clean, _, _ = _noisy_valley(0.0)
     a, b = minimize(clean, x0, jac=True, method="L-BFGS-B"), _lbfgsb(clean, x0)
     assert np.array_equal(a.x, b.x) and a.nfev == b.nfev and a.message == b.message
+
+
+def test_the_secant_hessian_is_the_curvature_its_run_measured():
+    """BFGS updates along an L-BFGS-B run on a quadratic recover its Hessian from a start
+    off by 3x or 1/3x (to 4-11 %, the pairs of 9 evaluations in 3 dimensions); no estimate at
+    an optimum on a bound, from fewer pairs than dimensions, or one off its start beyond
+    SECANT_TRUST (then the folds take forward differences)."""
+    from scipy.optimize import minimize
+
+    from ecosumo.analysis.gpr import SECANT_TRUST, _secant_hessian
+
+    a = np.array([[4.0, 1.2, 0.3], [1.2, 2.0, 0.1], [0.3, 0.1, 0.5]])
+    c = np.array([0.4, -0.3, 0.2])
+    bounds = np.array([[-9.0, 9.0]] * 3)
+    history = []
+
+    def f(x):
+        d = x - c
+        history.append((np.array(x), a @ d))
+        return 0.5 * d @ a @ d, a @ d
+
+    minimize(f, np.array([2.0, 1.0, -1.5]), jac=True, method="L-BFGS-B")
+    for off in (3.0, 1.0 / 3.0):
+        h = _secant_hessian(history, off * a, c, bounds)
+        assert np.linalg.norm(h - a) <= 0.15 * np.linalg.norm(a)  # h0 was 0.67-2.0 off
+        np.testing.assert_array_equal(h, h.T)
+    on_bound = c.copy()
+    on_bound[1] = bounds[1, 1]
+    assert _secant_hessian(history, a, on_bound, bounds) is None
+    assert _secant_hessian(history[:3], a, c, bounds) is None  # 2 pairs for 3 dimensions
+    assert _secant_hessian(history, a / (10 * SECANT_TRUST), c, bounds) is None
+
+
+def test_folds_take_the_fits_secant_hessian_on_its_own_outputs_only():
+    """A fit from its pilot (n = 600 > 2 x 250) keeps its secant Hessian; the folds get it
+    for the fit's own y (near the forward differences': its eigenvalues within 2x), and the
+    forward differences for any other y."""
+    from ecosumo.analysis.gpr import fold_hessian, likelihood_hessian
+
+    rng = np.random.default_rng(5)
+    x = rng.uniform(0.0, 1.0, (600, 2))
+    y = np.sin(3.0 * x[:, 0]) + 0.5 * x[:, 1] ** 2 + rng.normal(0.0, 0.05, 600)
+    model = fit_gpr(x, y, pilot=250)
+    assert model.secant_hessian_ is not None
+    secant, fd = fold_hessian(model, y), likelihood_hessian(model, y)
+    assert secant is model.secant_hessian_
+    w, u = np.linalg.eigh(fd)
+    c = u / np.sqrt(w)
+    ratio = np.linalg.eigvalsh(c.T @ secant @ c)
+    assert 0.5 <= ratio.min() and ratio.max() <= 2.0
+    other = y[::-1].copy()
+    np.testing.assert_array_equal(fold_hessian(model, other), likelihood_hessian(model, other))

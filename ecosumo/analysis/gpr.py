@@ -107,6 +107,10 @@ class GPRModel:
     gradient_ : ndarray or None
         The gradient of -Eq. (19) there, from the fit's evaluation (None without one):
         :func:`likelihood_hessian` starts from it.
+    secant_hessian_ : ndarray or None
+        A fit from its pilot: the Hessian of -Eq. (19) per driver at the optimum estimated from
+        the fit's own evaluations (BFGS updates of the pilot's, :func:`fold_hessian`); None
+        when it cannot be trusted or there was no pilot.
     """
 
     basis: str
@@ -128,6 +132,7 @@ class GPRModel:
     alpha_: np.ndarray
     theta_: np.ndarray
     gradient_: np.ndarray | None = None
+    secant_hessian_: np.ndarray | None = None
     _factor: np.ndarray | None = field(default=None, repr=False)
     _y_std: np.ndarray | None = field(default=None, repr=False)  # the standardised outputs
 
@@ -377,9 +382,12 @@ def _fit_gpr(x, y, *, basis: str, ard: bool, n_restarts: int, seed: int,
                 best = res
         theta = best.x
         found = objective.at(theta)  # L-BFGS-B returns a point it evaluated
+        secant = (_secant_hessian(objective.history, n * np.asarray(hessian, float), theta,
+                                  bounds) if from_pilot else None)
+        secant = None if secant is None else secant / n  # per driver, as likelihood_hessian
         del objective  # its n x n buffers, before the posterior's
     else:
-        theta, found = first, None
+        theta, found, secant = first, None, None
     kernel = kernel0.clone_with_theta(theta)
     if found is not None:  # Eq. (19), beta_hat and alpha as evaluated there; L_ on demand
         post = Posterior(lml=found.lml, chol=None, beta=found.beta, alpha=found.alpha)
@@ -418,6 +426,7 @@ def _fit_gpr(x, y, *, basis: str, ard: bool, n_restarts: int, seed: int,
         alpha_=post.alpha,
         theta_=np.array(theta, dtype=float),
         gradient_=None if found is None else found.gradient,
+        secant_hessian_=secant,
         _factor=post.chol,
         _y_std=y_std,
     )
@@ -585,6 +594,63 @@ def _preconditioned_lbfgsb(objective, theta0: np.ndarray, hess: np.ndarray,
     res = _lbfgsb(objective, theta, bounds=bounds)
     res.nfev += spent
     return res
+
+
+#: :func:`_secant_hessian` is trusted when every eigenvalue of the pilot's (times n) against it
+#: lies within this factor of 1: the pilot's optimum is 15-42 of Eq. (19) from the full one on
+#: paper.toml and its curvature within a factor of ~2; 1e4 was seen where the run held a bound.
+SECANT_TRUST = 20.0
+
+
+def _secant_hessian(history, h0: np.ndarray, theta: np.ndarray, bounds: np.ndarray
+                    ) -> np.ndarray | None:
+    """The Hessian of -Eq. (19) at a fit's optimum ``theta`` from the fit's own evaluations:
+    BFGS updates of ``h0`` (the pilot's Hessian times n) by each pair of consecutive
+    evaluations (s = theta step, y = gradient change; pairs with s.y <= 0 skipped), the
+    curvature the run measured on its way. None (use forward differences) with an optimum on a
+    bound (the run then moved in fewer dimensions than the Hessian has), with fewer pairs
+    than hyperparameters, or with a result not positive definite or off ``h0`` by more than
+    SECANT_TRUST in any direction."""
+    lo, hi = bounds[:, 0], bounds[:, 1]
+    if np.any((theta <= lo + 1e-6) | (theta >= hi - 1e-6)):
+        return None
+    h, used = h0.copy(), 0
+    for (t0, g0), (t1, g1) in zip(history, history[1:]):
+        s, y = t1 - t0, g1 - g0
+        sy = float(s @ y)
+        if sy <= 1e-10 * np.linalg.norm(s) * np.linalg.norm(y):
+            continue
+        hs = h @ s
+        h = h - np.outer(hs, hs) / float(s @ hs) + np.outer(y, y) / sy
+        used += 1
+    if used < theta.size:
+        return None
+    w0, u0 = np.linalg.eigh(h0)
+    if w0.min() <= 0:
+        return None
+    c = u0 / np.sqrt(w0)  # h0^-1/2: the eigenvalues of c^T h c are h's against h0's
+    ratio = np.linalg.eigvalsh(c.T @ h @ c)
+    if ratio.min() < 1.0 / SECANT_TRUST or ratio.max() > SECANT_TRUST:
+        return None
+    return 0.5 * (h + h.T)
+
+
+def fold_hessian(model: "GPRModel", y) -> np.ndarray:
+    """The Hessian of -Eq. (19) per driver that a fit's cross-validation folds are
+    preconditioned with (:func:`fit_gpr`'s ``hessian``): the fit's own secant estimate
+    (``secant_hessian_``) when it has a trusted one and was fitted on these ``y``, else
+    :func:`likelihood_hessian` (one full-size evaluation per hyperparameter). Either only
+    chooses the folds' coordinates: the same likelihood, bounds and optimum.
+
+    On paper.toml the secant estimate is within ~15 % of the forward differences' eigenvalues
+    for the six fits strictly inside their bounds, and the folds take as many evaluations with
+    it (177 -> 178); the 26 full-size evaluations of those six Hessians are not made (issue 22).
+    """
+    y_std = (np.asarray(y, dtype=float) - model.y_mean) / model.y_scale
+    if (model.secant_hessian_ is not None and model._y_std is not None
+            and np.array_equal(y_std, model._y_std)):
+        return model.secant_hessian_
+    return likelihood_hessian(model, y)
 
 
 def likelihood_hessian(model: "GPRModel", y, eps: float = 1e-4) -> np.ndarray:

@@ -51,7 +51,7 @@ def cross_validate_gpr(x, y, *, folds: int = 5, seed: int = 0, **fit_kwargs) -> 
         held-out fold then took part in choosing the 2-5 hyperparameters (not beta, not the
         posterior): on paper.toml it raised every CV R^2, by up to 17.5 % of its interval
         width (docs/statistics.md). With ``theta0`` and ``hessian`` (the full fit's
-        ``likelihood_hessian``) every fold refits its hyperparameters from there in a few
+        ``gpr.fold_hessian``) every fold refits its hyperparameters from there in a few
         evaluations (what Table 5 does from 500 drivers on).
 
     Returns

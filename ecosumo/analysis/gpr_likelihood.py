@@ -193,6 +193,9 @@ class FastObjective:
         #: every evaluation (theta's bytes -> :class:`Evaluation`): the fit's state at the
         #: optimum L-BFGS-B returns is one of them, not computed again (:meth:`at`)
         self.seen: dict[bytes, Evaluation] = {}
+        #: (theta, gradient of -Eq. (19)) of every evaluation, in order (the secant pairs of
+        #: ``gpr.fold_hessian``)
+        self.history: list[tuple[np.ndarray, np.ndarray]] = []
 
     def at(self, theta: np.ndarray) -> "Evaluation | None":
         """What the evaluation at exactly ``theta`` found (None if it was not evaluated or Ky
@@ -221,7 +224,9 @@ class FastObjective:
         _gpr_kernel.gradient_sums(self.x, inv_length, signal_var, self.su, self.e, k_inv.T,
                                   alpha, self.ard, grad[:-1])
         grad[-1] = 0.5 * noise_var * (alpha @ alpha - np.trace(k_inv))  # G = sigma^2 I
-        self.seen[np.asarray(theta, dtype=float).tobytes()] = Evaluation(lml, beta, alpha, -grad)
+        theta = np.array(theta, dtype=float)
+        self.seen[theta.tobytes()] = Evaluation(lml, beta, alpha, -grad)
+        self.history.append((theta, -grad))
         return -lml, -grad
 
 

@@ -278,7 +278,7 @@ def scenario_head(job) -> tuple[dict, list[str] | None, dict[str, float]]:
 def scenario_gpr(job, features: list[str], kernel: str) -> dict:
     """Table 5 and Fig 15 for one kernel: the GPR on ``features`` with its cross-validation,
     and (Eqs. 22-23, Figs 15-16) its predictions of the test population."""
-    from ecosumo.analysis.gpr import fit_gpr, likelihood_hessian  # scikit-learn: workers only
+    from ecosumo.analysis.gpr import fit_gpr, fold_hessian  # scikit-learn: workers only
     from ecosumo.analysis.gpr_cv import cross_validate_gpr, feature_matrix
 
     traffic, vehicle, sub, tsub, spec, seed, design, ranges = job
@@ -305,7 +305,7 @@ def scenario_gpr(job, features: list[str], kernel: str) -> dict:
                     pilot=PILOT_DRIVERS if warm else None, **gpr_kw)
     cv = cross_validate_gpr(x[take], fuel[take], folds=spec.gpr_folds,
                             theta0=model.kernel.theta, hessian=(
-                                likelihood_hessian(model, fuel[take]) if warm else None),
+                                fold_hessian(model, fuel[take]) if warm else None),
                             **gpr_kw)
     g_iv = {}
     if cv_idx is not None:
