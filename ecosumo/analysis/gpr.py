@@ -289,7 +289,7 @@ def fit_gpr(x, y, *, basis: str = "linear", ard: bool = False, n_restarts: int =
         can refit folds so; Table 5 does not: it is optimistic, docs/statistics.md).
     hessian : ndarray, optional
         With ``theta0``: the Hessian of -Eq. (19) per driver at ``theta0`` on similar data
-        (:func:`likelihood_hessian` of the full data set, for its cross-validation folds).
+        (:func:`fold_hessian` of the full data set's fit, for its cross-validation folds).
         L-BFGS-B then runs in coordinates this Hessian (times n) makes round
         (:func:`_preconditioned_lbfgsb`): 5-12 likelihood evaluations instead of 15-40, the
         same maximum of the same likelihood to the optimiser's tolerance.
