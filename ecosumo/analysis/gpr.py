@@ -383,7 +383,7 @@ def _fit_gpr(x, y, *, basis: str, ard: bool, n_restarts: int, seed: int,
         theta = best.x
         found = objective.at(theta)  # L-BFGS-B returns a point it evaluated
         secant = (_secant_hessian(objective.history, n * np.asarray(hessian, float), theta,
-                                  bounds) if from_pilot else None)
+                                  bounds) if from_pilot and not n_restarts else None)  # one path
         secant = None if secant is None else secant / n  # per driver, as likelihood_hessian
         del objective  # its n x n buffers, before the posterior's
     else:
