@@ -263,6 +263,7 @@ def test_the_secant_hessian_is_the_curvature_its_run_measured():
     from scipy.optimize import minimize
 
     from ecosumo.analysis.gpr import SECANT_TRUST, _secant_hessian
+    from ecosumo.analysis.gpr_likelihood import Evaluation
 
     a = np.array([[4.0, 1.2, 0.3], [1.2, 2.0, 0.1], [0.3, 0.1, 0.5]])
     c = np.array([0.4, -0.3, 0.2])
@@ -271,7 +272,8 @@ def test_the_secant_hessian_is_the_curvature_its_run_measured():
 
     def f(x):
         d = x - c
-        history.append((np.array(x), a @ d))
+        history.append(Evaluation(np.array(x), -0.5 * d @ a @ d, np.empty(0), np.empty(0),
+                                  a @ d))  # as FastObjective records its evaluations
         return 0.5 * d @ a @ d, a @ d
 
     minimize(f, np.array([2.0, 1.0, -1.5]), jac=True, method="L-BFGS-B")

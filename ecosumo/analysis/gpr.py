@@ -151,6 +151,10 @@ class GPRModel:
             object.__setattr__(self, "_factor", factor)  # frozen: set once, here
         return self._factor
 
+    def _fitted_on(self, y_std: np.ndarray) -> bool:
+        """True if ``y_std`` are the standardised outputs this model was fitted on."""
+        return self._y_std is not None and np.array_equal(y_std, self._y_std)
+
     def standardize(self, x) -> np.ndarray:
         """Inputs in original units, (n_new, d) or (n_new,) for d = 1, in the standardised
         units of ``X_train_`` (training mean and standard deviation of each column)."""
@@ -470,7 +474,7 @@ def _lbfgsb(fun, x0: np.ndarray, **kwargs):
     predicted gain of an iteration (~1e-7 in Eq. (19) at n = 1,000) is as small as the rounding
     of Eq. (19) itself; scipy's relative tolerance (2.2e-9 of |Eq. (19)|, ~1e-6) then cannot be
     met by an accepted step, and its line search went on probing steps of 1e-11 to 1e-14 around
-    the same point until it failed: up to 46 of a fit's 60 evaluations on paper.toml (issue 22).
+    the same point until it failed: 46 of a fit's 59 evaluations on paper.toml (issue 22).
     Here STALL_CALLS evaluations in a row within STALL_STEP of the best point, none better by
     more than 1e-9 of |Eq. (19)|, end the run there as converged: the point it would have
     returned, to 1e-6 in x. Runs that do not stall are untouched.
@@ -596,10 +600,11 @@ def _preconditioned_lbfgsb(objective, theta0: np.ndarray, hess: np.ndarray,
     return res
 
 
-#: :func:`_secant_hessian` is trusted when every eigenvalue of the pilot's (times n) against it
-#: lies within this factor of 1: the pilot's optimum is 15-42 of Eq. (19) from the full one on
-#: paper.toml and its curvature within a factor of ~2; 1e4 was seen where the run held a bound.
-SECANT_TRUST = 20.0
+#: :func:`_secant_hessian` is trusted when every eigenvalue of it against the pilot's (times n)
+#: lies within this factor of 1. On paper.toml the forward differences at the full optimum are
+#: 0.06-4.6 times the pilot's in the six fits inside their bounds (0.017-14 on a bound); the
+#: secant estimate where the run held a bound had an eigenvalue of 1e4.
+SECANT_TRUST = 100.0
 
 
 def _secant_hessian(history, h0: np.ndarray, theta: np.ndarray, bounds: np.ndarray
@@ -615,8 +620,8 @@ def _secant_hessian(history, h0: np.ndarray, theta: np.ndarray, bounds: np.ndarr
     if np.any((theta <= lo + 1e-6) | (theta >= hi - 1e-6)):
         return None
     h, used = h0.copy(), 0
-    for (t0, g0), (t1, g1) in zip(history, history[1:]):
-        s, y = t1 - t0, g1 - g0
+    for e0, e1 in zip(history, history[1:]):
+        s, y = e1.theta - e0.theta, e1.gradient - e0.gradient
         sy = float(s @ y)
         if sy <= 1e-10 * np.linalg.norm(s) * np.linalg.norm(y):
             continue
@@ -642,13 +647,12 @@ def fold_hessian(model: "GPRModel", y) -> np.ndarray:
     :func:`likelihood_hessian` (one full-size evaluation per hyperparameter). Either only
     chooses the folds' coordinates: the same likelihood, bounds and optimum.
 
-    On paper.toml the secant estimate is within ~15 % of the forward differences' eigenvalues
+    On paper.toml the secant estimate's eigenvalues are within 18 % of the forward differences'
     for the six fits strictly inside their bounds, and the folds take as many evaluations with
     it (177 -> 178); the 26 full-size evaluations of those six Hessians are not made (issue 22).
     """
     y_std = (np.asarray(y, dtype=float) - model.y_mean) / model.y_scale
-    if (model.secant_hessian_ is not None and model._y_std is not None
-            and np.array_equal(y_std, model._y_std)):
+    if model.secant_hessian_ is not None and model._fitted_on(y_std):
         return model.secant_hessian_
     return likelihood_hessian(model, y)
 
@@ -669,8 +673,7 @@ def likelihood_hessian(model: "GPRModel", y, eps: float = 1e-4) -> np.ndarray:
         objective = FastObjective(model.X_train_, y_std, h, model.ard)
         # the fit's own gradient at its optimum if it was fitted on these y (one evaluation of
         # the n x n likelihood fewer)
-        fitted_on_y = model._y_std is not None and np.array_equal(y_std, model._y_std)
-        g0 = (model.gradient_ if model.gradient_ is not None and fitted_on_y
+        g0 = (model.gradient_ if model.gradient_ is not None and model._fitted_on(y_std)
               else objective(theta)[1])
         hess = np.empty((theta.size, theta.size))
         for k in range(theta.size):

@@ -193,9 +193,9 @@ class FastObjective:
         #: every evaluation (theta's bytes -> :class:`Evaluation`): the fit's state at the
         #: optimum L-BFGS-B returns is one of them, not computed again (:meth:`at`)
         self.seen: dict[bytes, Evaluation] = {}
-        #: (theta, gradient of -Eq. (19)) of every evaluation, in order (the secant pairs of
+        #: the same evaluations in the order they were made (the secant pairs of
         #: ``gpr.fold_hessian``)
-        self.history: list[tuple[np.ndarray, np.ndarray]] = []
+        self.history: list[Evaluation] = []
 
     def at(self, theta: np.ndarray) -> "Evaluation | None":
         """What the evaluation at exactly ``theta`` found (None if it was not evaluated or Ky
@@ -224,17 +224,18 @@ class FastObjective:
         _gpr_kernel.gradient_sums(self.x, inv_length, signal_var, self.su, self.e, k_inv.T,
                                   alpha, self.ard, grad[:-1])
         grad[-1] = 0.5 * noise_var * (alpha @ alpha - np.trace(k_inv))  # G = sigma^2 I
-        theta = np.array(theta, dtype=float)
-        self.seen[theta.tobytes()] = Evaluation(lml, beta, alpha, -grad)
-        self.history.append((theta, -grad))
+        found = Evaluation(np.array(theta, dtype=float), lml, beta, alpha, -grad)
+        self.seen[found.theta.tobytes()] = found
+        self.history.append(found)
         return -lml, -grad
 
 
 @dataclass(frozen=True, eq=False)
 class Evaluation:
-    """One :class:`FastObjective` evaluation: Eq. (19) at beta_hat, beta_hat, alpha =
-    Ky^-1 (y - H beta_hat) and the gradient of -Eq. (19) (standardised units)."""
+    """One :class:`FastObjective` evaluation at ``theta``: Eq. (19) at beta_hat, beta_hat,
+    alpha = Ky^-1 (y - H beta_hat) and the gradient of -Eq. (19) (standardised units)."""
 
+    theta: np.ndarray
     lml: float
     beta: np.ndarray
     alpha: np.ndarray
