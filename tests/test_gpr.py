@@ -307,3 +307,92 @@ def test_folds_take_the_fits_secant_hessian_on_its_own_outputs_only():
     assert 0.5 <= ratio.min() and ratio.max() <= 2.0
     other = y[::-1].copy()
     np.testing.assert_array_equal(fold_hessian(model, other), likelihood_hessian(model, other))
+
+
+@pytest.mark.slow
+def test_a_fit_from_its_pilot_is_not_led_into_a_basin_the_fit_without_one_avoids():
+    """paper.toml's local traffic, 1,000 Table 1 drivers in the F-150 (the fast engine, which is
+    SUMO step for step): the isotropic likelihood on (a, b, T) has a second basin of near-zero
+    noise, and one of the two 250-driver pilot subsets has its optimum there; a fit started
+    from that pilot stays there, far below the fit without a pilot (the default start, as
+    MATLAB's fitrgp). fit_gpr screens both pilots on all the drivers and reaches the fit without
+    a pilot's optimum, at 250 and at 400 pilot drivers (400 alone led the fit into the basin
+    before the screen)."""
+    from ecosumo import load_scenario
+    from ecosumo.analysis.gpr import PILOT_SHIFTS, likelihood_hessian
+    from ecosumo.drivers import PARAMETERS, draw_uniform_drivers
+    from ecosumo.study.simulate import simulate_settings
+
+    sc = load_scenario("paper").with_overrides(engine="fast")
+    drivers = draw_uniform_drivers(sc.ranges, np.arange(1000), sc.seed)
+    rows = simulate_settings(sc, "local", np.column_stack([getattr(drivers, p)
+                                                           for p in PARAMETERS]))
+    rows = rows[(rows["vehicle"] == "f150_table2") & rows["kept"]].sort_values("driver")
+    x, y = rows[["a_m_s2", "b_m_s2", "T_s"]].to_numpy(), rows["fuel_l"].to_numpy()
+    assert len(y) == 1000
+    reference = fit_gpr(x, y)
+    assert reference.theta_[-1] > -6.0  # the optimum: noise well above the basin's
+
+    n, p = len(y), 250
+    take = np.unique((np.linspace(0, n - 1, p) + PILOT_SHIFTS[1] * (n - 1) / (p - 1))
+                     .clip(0, n - 1).round().astype(int))
+    trapped = fit_gpr(x[take], y[take])
+    assert trapped.theta_[-1] < -10.0  # this subset's optimum: interpolation, sigma^2 ~ 0
+    led = fit_gpr(x, y, theta0=trapped.kernel.theta,
+                  hessian=likelihood_hessian(trapped, y[take]))
+    assert led.log_marginal_likelihood < reference.log_marginal_likelihood - 50.0
+    for pilot in (250, 400):
+        model = fit_gpr(x, y, pilot=pilot)
+        assert model.log_marginal_likelihood == pytest.approx(
+            reference.log_marginal_likelihood, abs=1e-3), pilot
+        np.testing.assert_allclose(model.theta_, reference.theta_, atol=1e-3)
+
+
+def test_the_pilot_screen_evaluates_each_start_once_and_keeps_it_out_of_the_fits_path(
+        monkeypatch):
+    """Both pilots' optima are evaluated on all the drivers; the chosen one (the higher Eq.
+    (19)) is the fit's first evaluation, not computed again, and the secant pairs start there."""
+    from ecosumo.analysis import gpr as gpr_module
+    from ecosumo.analysis.gpr_likelihood import FastObjective
+
+    rng = np.random.default_rng(5)
+    x = rng.uniform(0.0, 1.0, (600, 2))
+    y = np.sin(3.0 * x[:, 0]) + 0.5 * x[:, 1] ** 2 + rng.normal(0.0, 0.05, 600)
+    made = []
+    original_init = FastObjective.__init__
+
+    def init(self, *args, **kwargs):
+        original_init(self, *args, **kwargs)
+        made.append(self)
+
+    computed = []
+    original_call = FastObjective.__call__
+
+    def call(self, theta):
+        if self.at(theta) is None and self.x.shape[0] == 600:
+            computed.append(np.array(theta))
+        return original_call(self, theta)
+
+    monkeypatch.setattr(FastObjective, "__init__", init)
+    monkeypatch.setattr(FastObjective, "__call__", call)
+    starts = []
+    original_run = gpr_module._preconditioned_lbfgsb
+
+    def run(objective, theta0, *args, **kwargs):
+        starts.append((np.array(theta0), len(objective.history)))
+        return original_run(objective, theta0, *args, **kwargs)
+
+    monkeypatch.setattr(gpr_module, "_preconditioned_lbfgsb", run)
+    model = fit_gpr(x, y, pilot=250)
+    full = [o for o in made if o.x.shape[0] == 600]
+    assert len(full) == 1
+    screened = computed[:2]  # the two pilots' optima, before the fit's own evaluations
+    assert len(starts) == 1 and starts[0][1] == 0  # the screen left no point on the fit's path
+    first = starts[0][0]
+    assert any(np.array_equal(first, t) for t in screened)
+    assert sum(np.array_equal(first, t) for t in computed) == 1  # evaluated once
+    lml = {t.tobytes(): full[0].at(t).lml for t in screened}
+    assert lml[first.tobytes()] == max(lml.values())
+    assert np.array_equal(full[0].history[0].theta, first)
+    assert model.log_marginal_likelihood == pytest.approx(fit_gpr(x, y).log_marginal_likelihood,
+                                                          abs=1e-3)

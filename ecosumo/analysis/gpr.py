@@ -299,11 +299,13 @@ def fit_gpr(x, y, *, basis: str = "linear", ard: bool = False, n_restarts: int =
         same maximum of the same likelihood to the optimiser's tolerance.
     pilot : int, optional
         Without ``theta0``: first fit ``pilot`` evenly spaced drivers (O(pilot^3) per
-        evaluation: at 250 of 1,000, 1/64 of the cost), then start the full fit at the pilot's
-        optimum with the pilot's Hessian (as ``hessian``): 10-14 full-size evaluations instead
-        of 17-31 on paper.toml. A pilot optimum on a bound is not used (the fit starts as
-        without). The same likelihood and bounds, the same maximum to the optimiser's
-        tolerance (docs/statistics.md, issue 22).
+        evaluation: at 250 of 1,000, 1/64 of the cost), on two disjoint such subsets, then
+        start the full fit at the pilot optimum with the higher Eq. (19) on all the drivers,
+        with that pilot's Hessian (as ``hessian``): 10-14 full-size evaluations instead of
+        17-31 on paper.toml. A pilot optimum on a bound is not used (with neither inside, the
+        fit starts as without). The same likelihood and bounds, the same maximum to the
+        optimiser's tolerance (docs/statistics.md, issue 22); one subset alone could choose
+        the basin (:func:`_screened_pilot`).
     blas_threads : int or None
         BLAS threads during the fit (``threadpoolctl``). One thread is the default because the
         n x n factorisations at n <= a few thousand are faster single-threaded on a shared
@@ -360,20 +362,19 @@ def _fit_gpr(x, y, *, basis: str, ard: bool, n_restarts: int, seed: int,
         raise InputError("fit_gpr: theta0", f"shape {first.shape}, the kernel has "
                          f"{kernel0.theta.shape}", "pass model.kernel.theta of a fit with the "
                          "same inputs and kernel")
+    objective = FastObjective(x_std, y_std, h, ard) if optimize else None
     from_pilot = False  # a fit from its pilot's optimum runs to scipy's tolerance, folds do not
     if optimize and pilot is not None and theta0 is None and hessian is None and n > 2 * pilot:
-        take = np.linspace(0, n - 1, int(pilot)).round().astype(int)  # evenly spaced drivers
-        first_fit = _fit_gpr(x_arr[take], y_arr[take], basis=basis, ard=ard, n_restarts=0,
-                             seed=seed, feature_names=feature_names)
-        pilot_theta = first_fit.kernel.theta
-        if np.all((pilot_theta > bounds[:, 0] + 1e-6) & (pilot_theta < bounds[:, 1] - 1e-6)):
-            theta0 = first = pilot_theta  # else (sigma_f^2 = 1e4: the optimum on a bound, a
-            hessian = likelihood_hessian(first_fit, y_arr[take])  # ridge to infinity) as without
+        pilot_fit, take = _screened_pilot(objective, x_arr, y_arr, int(pilot), bounds,
+                                          basis=basis, ard=ard, seed=seed,
+                                          feature_names=feature_names)
+        if pilot_fit is not None:  # else (both optima on a bound) as without a pilot
+            theta0 = first = pilot_fit.kernel.theta
+            hessian = likelihood_hessian(pilot_fit, y_arr[take])
             from_pilot = True
     if optimize:
         starts = [first] + [rng.uniform(bounds[:, 0], bounds[:, 1])
                             for _ in range(int(n_restarts))]
-        objective = FastObjective(x_std, y_std, h, ard)
         best = None
         for i, start in enumerate(starts):
             if i == 0 and hessian is not None and theta0 is not None:
@@ -434,6 +435,45 @@ def _fit_gpr(x, y, *, basis: str, ard: bool, n_restarts: int, seed: int,
         _factor=post.chol,
         _y_std=y_std,
     )
+
+
+#: The pilot fits' subsets: evenly spaced drivers from the first, and from half a spacing on
+#: (disjoint from the first when there are more than twice as many drivers as the pilot has).
+PILOT_SHIFTS = (0.0, 0.5)
+
+
+def _screened_pilot(objective, x_arr: np.ndarray, y_arr: np.ndarray, pilot: int,
+                    bounds: np.ndarray, **fit_kw):
+    """The pilot fit a fit of all ``n`` drivers starts from, and its drivers.
+
+    One pilot fit per subset of ``PILOT_SHIFTS`` (``pilot`` evenly spaced drivers each, fitted
+    as without a pilot, from the fixed start); of those whose optimum lies inside the bounds
+    (on sigma_f^2's bound the optimum is a ridge to infinity), the one whose optimum has the
+    higher Eq. (19) on all ``n`` drivers (``objective``; a tie: the first). A single subset can
+    choose the likelihood's basin: on paper.toml local/f150's isotropic fit has a second one of
+    near-zero noise (log sigma^2 ~ -16), 115-119 below the optimum in Eq. (19), and one of the
+    two 250-driver subsets (one of the two 400-driver ones) has its optimum there; on all the
+    drivers that start is the worse one in each case, and the fit from the other reaches the
+    optimum of the fit without a pilot (docs/statistics.md, eighth round). The screen costs one
+    pilot fit (n = 250: 1/64 of a full-size evaluation each) and one full-size evaluation; the
+    chosen start's evaluation is the fit's first. (None, None) when no optimum is inside the
+    bounds.
+    """
+    n = y_arr.size
+    lo, hi = bounds[:, 0] + 1e-6, bounds[:, 1] - 1e-6
+    candidates = []
+    for shift in PILOT_SHIFTS:
+        spots = np.linspace(0, n - 1, pilot) + shift * (n - 1) / (pilot - 1)
+        take = np.unique(spots.clip(0, n - 1).round().astype(int))
+        fit = _fit_gpr(x_arr[take], y_arr[take], n_restarts=0, **fit_kw)
+        theta = fit.kernel.theta
+        if np.all((theta > lo) & (theta < hi)):
+            candidates.append((objective(theta)[0], len(candidates), fit, take))
+    if not candidates:
+        return None, None
+    _, _, fit, take = min(candidates, key=lambda c: c[:2])
+    objective.history.clear()  # the screen's points are no steps of the fit (its secant pairs)
+    return fit, take
 
 
 class _LastCall:

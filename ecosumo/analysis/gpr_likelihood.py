@@ -203,6 +203,10 @@ class FastObjective:
         return self.seen.get(np.asarray(theta, dtype=float).tobytes())
 
     def __call__(self, theta: np.ndarray) -> tuple[float, np.ndarray]:
+        found = self.at(theta)
+        if found is not None:  # a point evaluated before (a pilot's optimum screened by
+            self.history.append(found)  # ``gpr._fit_gpr``, then the fit's start): the same
+            return -found.lml, found.gradient.copy()  # numbers, not computed again
         signal_var, noise_var = np.exp(theta[0]), np.exp(theta[-1])
         inv_length = 1.0 / np.broadcast_to(np.exp(theta[1:-1]), (self.x.shape[1],))
         inv_length = np.ascontiguousarray(inv_length)
