@@ -396,3 +396,37 @@ def test_the_pilot_screen_evaluates_each_start_once_and_keeps_it_out_of_the_fits
     assert np.array_equal(full[0].history[0].theta, first)
     assert model.log_marginal_likelihood == pytest.approx(fit_gpr(x, y).log_marginal_likelihood,
                                                           abs=1e-3)
+
+
+def test_the_pilot_screen_passes_over_a_start_where_ky_is_not_positive_definite(monkeypatch):
+    """A pilot optimum at which all the drivers' Ky cannot be factorised is no start (the
+    fit would stop there at once, with no gradient); with neither pilot usable the fit starts
+    as without a pilot and reaches its optimum."""
+    from ecosumo.analysis.gpr_likelihood import FastObjective
+
+    rng = np.random.default_rng(5)
+    x = rng.uniform(0.0, 1.0, (600, 2))
+    y = np.sin(3.0 * x[:, 0]) + 0.5 * x[:, 1] ** 2 + rng.normal(0.0, 0.05, 600)
+    spots = np.linspace(0, 599, 250)  # the two pilots' drivers, as gpr.PILOT_SHIFTS places them
+    subsets = [spots.round().astype(int),
+               (spots + 0.5 * 599 / 249).clip(0, 599).round().astype(int)]
+    pilots = [fit_gpr(x[t], y[t]).kernel.theta for t in subsets]
+    refused = {pilots[0].tobytes()}
+    original_call = FastObjective.__call__
+
+    def call(self, theta):  # as LAPACK's potrf failing there
+        if self.x.shape[0] == 600 and np.asarray(theta, float).tobytes() in refused:
+            return 1e25, np.zeros_like(theta)
+        return original_call(self, theta)
+
+    monkeypatch.setattr(FastObjective, "__call__", call)
+    reference = fit_gpr(x, y)
+    model = fit_gpr(x, y, pilot=250)  # the second pilot's start
+    assert model.log_marginal_likelihood == pytest.approx(reference.log_marginal_likelihood,
+                                                          abs=1e-3)
+    refused.add(pilots[1].tobytes())
+    model = fit_gpr(x, y, pilot=250)  # neither: the default start
+    assert model.log_marginal_likelihood == pytest.approx(reference.log_marginal_likelihood,
+                                                          abs=1e-3)
+    assert not np.array_equal(model.theta_, pilots[0]) and not np.array_equal(model.theta_,
+                                                                               pilots[1])

@@ -457,7 +457,8 @@ def _screened_pilot(objective, x_arr: np.ndarray, y_arr: np.ndarray, pilot: int,
     optimum of the fit without a pilot (docs/statistics.md, eighth round). The screen costs one
     pilot fit (n = 250: 1/64 of a full-size evaluation each) and one full-size evaluation; the
     chosen start's evaluation is the fit's first. (None, None) when no optimum is inside the
-    bounds.
+    bounds with Ky positive definite there on all the drivers (the fit then starts as without
+    a pilot).
     """
     n = y_arr.size
     lo, hi = bounds[:, 0] + 1e-6, bounds[:, 1] - 1e-6
@@ -468,7 +469,9 @@ def _screened_pilot(objective, x_arr: np.ndarray, y_arr: np.ndarray, pilot: int,
         fit = _fit_gpr(x_arr[take], y_arr[take], n_restarts=0, **fit_kw)
         theta = fit.kernel.theta
         if np.all((theta > lo) & (theta < hi)):
-            candidates.append((objective(theta)[0], len(candidates), fit, take))
+            value = objective(theta)[0]
+            if objective.at(theta) is not None:  # Ky positive definite there on all drivers
+                candidates.append((value, len(candidates), fit, take))
     if not candidates:
         return None, None
     _, _, fit, take = min(candidates, key=lambda c: c[:2])
