@@ -348,33 +348,39 @@ def test_a_fit_from_its_pilot_is_not_led_into_a_basin_the_fit_without_one_avoids
         np.testing.assert_allclose(model.theta_, reference.theta_, atol=1e-3)
 
 
+@pytest.mark.parametrize("ard", [False, True])
 def test_the_pilot_screen_evaluates_each_start_once_and_keeps_it_out_of_the_fits_path(
-        monkeypatch):
+        monkeypatch, ard):
     """Both pilots' optima are evaluated on all the drivers; the chosen one (the higher Eq.
-    (19)) is the fit's first evaluation, not computed again, and the secant pairs start there."""
+    (19)) is the fit's first evaluation, its covariance built once (not again when the fit
+    starts there), and the secant pairs start there."""
+    from ecosumo.analysis import _gpr_kernel
     from ecosumo.analysis import gpr as gpr_module
     from ecosumo.analysis.gpr_likelihood import FastObjective
 
     rng = np.random.default_rng(5)
     x = rng.uniform(0.0, 1.0, (600, 2))
     y = np.sin(3.0 * x[:, 0]) + 0.5 * x[:, 1] ** 2 + rng.normal(0.0, 0.05, 600)
-    made = []
-    original_init = FastObjective.__init__
+    made, computed, current = [], [], {}
+    original_init, original_call = FastObjective.__init__, FastObjective.__call__
+    original_kernel = _gpr_kernel.matern52_lower
 
     def init(self, *args, **kwargs):
         original_init(self, *args, **kwargs)
         made.append(self)
 
-    computed = []
-    original_call = FastObjective.__call__
-
     def call(self, theta):
-        if self.at(theta) is None and self.x.shape[0] == 600:
-            computed.append(np.array(theta))
+        current["theta"] = np.array(theta, dtype=float)
         return original_call(self, theta)
+
+    def kernel(x_std, *args):  # Ky built: an evaluation really computed
+        if x_std.shape[0] == 600:
+            computed.append(current["theta"])
+        return original_kernel(x_std, *args)
 
     monkeypatch.setattr(FastObjective, "__init__", init)
     monkeypatch.setattr(FastObjective, "__call__", call)
+    monkeypatch.setattr(_gpr_kernel, "matern52_lower", kernel)
     starts = []
     original_run = gpr_module._preconditioned_lbfgsb
 
@@ -383,19 +389,27 @@ def test_the_pilot_screen_evaluates_each_start_once_and_keeps_it_out_of_the_fits
         return original_run(objective, theta0, *args, **kwargs)
 
     monkeypatch.setattr(gpr_module, "_preconditioned_lbfgsb", run)
-    model = fit_gpr(x, y, pilot=250)
+    model = fit_gpr(x, y, ard=ard, pilot=250)
     full = [o for o in made if o.x.shape[0] == 600]
     assert len(full) == 1
     screened = computed[:2]  # the two pilots' optima, before the fit's own evaluations
     assert len(starts) == 1 and starts[0][1] == 0  # the screen left no point on the fit's path
     first = starts[0][0]
     assert any(np.array_equal(first, t) for t in screened)
-    assert sum(np.array_equal(first, t) for t in computed) == 1  # evaluated once
+    assert sum(np.array_equal(first, t) for t in computed) == 1  # computed once
     lml = {t.tobytes(): full[0].at(t).lml for t in screened}
     assert lml[first.tobytes()] == max(lml.values())
     assert np.array_equal(full[0].history[0].theta, first)
-    assert model.log_marginal_likelihood == pytest.approx(fit_gpr(x, y).log_marginal_likelihood,
-                                                          abs=1e-3)
+    monkeypatch.undo()
+    assert model.log_marginal_likelihood == pytest.approx(
+        fit_gpr(x, y, ard=ard).log_marginal_likelihood, abs=1e-3)
+
+
+@pytest.mark.parametrize("pilot", [0, 1, 4, -250, 250.0, True])
+def test_a_pilot_too_small_or_not_a_count_is_refused_by_name(pilot):
+    x, y = _problem()  # linear basis on 2 inputs: 3 functions, a pilot needs >= 5 drivers
+    with pytest.raises(InputError, match="fit_gpr: pilot"):
+        fit_gpr(x, y, pilot=pilot)
 
 
 def test_the_pilot_screen_passes_over_a_start_where_ky_is_not_positive_definite(monkeypatch):

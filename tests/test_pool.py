@@ -53,13 +53,13 @@ def _prepared(_item) -> bool:
 
 
 def _meet(arg) -> int:
-    """Leave this worker's mark in ``directory`` and wait (up to 20 s) until ``wanted`` workers
-    have left theirs: a task returns at once only if that many run at the same time, however
-    slowly the machine starts its processes (a loaded CI host once took longer to start the
-    second worker than the first took to run six 0.05 s tasks)."""
-    directory, wanted = arg
+    """Leave this worker's mark in ``directory`` and wait until ``wanted`` workers have left
+    theirs or ``deadline`` (CLOCK_MONOTONIC, one clock for every process of the machine) has
+    passed: the tasks meet only if that many run at the same time, however slowly the machine
+    starts its processes (a loaded CI host once took longer to start the second worker than
+    the first took to run six 0.05 s tasks)."""
+    directory, wanted, deadline = arg
     (directory / str(os.getpid())).touch()
-    deadline = time.monotonic() + 20.0
     while len(os.listdir(directory)) < wanted and time.monotonic() < deadline:
         time.sleep(0.01)
     return os.getpid()
@@ -199,11 +199,11 @@ def test_schedule_runs_the_lowest_priority_first_and_the_tasks_each_result_adds(
 
 def test_schedule_keeps_every_worker_busy_and_says_when_one_died(tmp_path):
     with WorkerPool(2) as pool:
-        t0 = time.monotonic()
-        done = pool.schedule([Task(0, i, _meet, (tmp_path, 2)) for i in range(6)],
+        deadline = time.monotonic() + 60.0  # one for all six tasks: a failure costs <= 60 s
+        done = pool.schedule([Task(0, i, _meet, (tmp_path, 2, deadline)) for i in range(6)],
                              lambda k, r: [])
         assert len(set(done.values())) == 2  # the first two ran side by side
-        assert time.monotonic() - t0 < 20.0  # and met (one task at a time waits out 20 s)
+        assert time.monotonic() < deadline  # and met (one task at a time waits it out)
     with pytest.raises(EcosumoError, match="a worker process died during a statistic"):
         with WorkerPool(2) as pool:
             pool.schedule([Task(0, i, _die, i) for i in range(2)], lambda k, r: [],

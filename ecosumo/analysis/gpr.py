@@ -299,10 +299,10 @@ def fit_gpr(x, y, *, basis: str = "linear", ard: bool = False, n_restarts: int =
         same maximum of the same likelihood to the optimiser's tolerance.
     pilot : int, optional
         Without ``theta0``: first fit ``pilot`` evenly spaced drivers (O(pilot^3) per
-        evaluation: at 250 of 1,000, 1/64 of the cost), on two disjoint such subsets, then
-        start the full fit at the pilot optimum with the higher Eq. (19) on all the drivers,
-        with that pilot's Hessian (as ``hessian``): 10-14 full-size evaluations instead of
-        17-31 on paper.toml. A pilot optimum on a bound is not used (with neither inside, the
+        evaluation: at 250 of 1,000, 1/64 of the cost), on two such subsets (disjoint but
+        for the last driver), then start the full fit at the pilot optimum with the higher
+        Eq. (19) on all the drivers, with that pilot's Hessian (as ``hessian``): 10-21
+        full-size evaluations (the screen's two included) instead of 17-31 on paper.toml. A pilot optimum on a bound is not used (with neither inside, the
         fit starts as without). The same likelihood and bounds, the same maximum to the
         optimiser's tolerance (docs/statistics.md, issue 22); one subset alone could choose
         the basin (:func:`_screened_pilot`).
@@ -339,6 +339,10 @@ def _fit_gpr(x, y, *, basis: str, ard: bool, n_restarts: int, seed: int,
     if n < m + 2:
         raise InputError("fit_gpr", f"{n} samples for a basis of {m} functions",
                          "give more drivers")
+    if pilot is not None and not (isinstance(pilot, (int, np.integer)) and pilot >= m + 2):
+        raise InputError("fit_gpr: pilot", f"{pilot!r} drivers: a pilot fit of basis {basis!r} "
+                         f"needs a whole number of at least {m + 2}",
+                         "give e.g. 250 (the study's), or None for no pilot")
     x_mean, x_scale = x_arr.mean(axis=0), x_arr.std(axis=0)
     if np.any(x_scale == 0):
         raise InputError("fit_gpr: x", f"constant input column(s) {np.flatnonzero(x_scale == 0)}",
@@ -368,7 +372,7 @@ def _fit_gpr(x, y, *, basis: str, ard: bool, n_restarts: int, seed: int,
         pilot_fit, take = _screened_pilot(objective, x_arr, y_arr, int(pilot), bounds,
                                           basis=basis, ard=ard, seed=seed,
                                           feature_names=feature_names)
-        if pilot_fit is not None:  # else (both optima on a bound) as without a pilot
+        if pilot_fit is not None:  # else (no usable pilot optimum) as without a pilot
             theta0 = first = pilot_fit.kernel.theta
             hessian = likelihood_hessian(pilot_fit, y_arr[take])
             from_pilot = True
@@ -438,7 +442,8 @@ def _fit_gpr(x, y, *, basis: str, ard: bool, n_restarts: int, seed: int,
 
 
 #: The pilot fits' subsets: evenly spaced drivers from the first, and from half a spacing on
-#: (disjoint from the first when there are more than twice as many drivers as the pilot has).
+#: (its last spot, past the last driver, clipped to it: with more than twice as many drivers
+#: as the pilot has, the two share that driver only).
 PILOT_SHIFTS = (0.0, 0.5)
 
 
@@ -454,9 +459,9 @@ def _screened_pilot(objective, x_arr: np.ndarray, y_arr: np.ndarray, pilot: int,
     near-zero noise (log sigma^2 ~ -16), 115-119 below the optimum in Eq. (19), and one of the
     two 250-driver subsets (one of the two 400-driver ones) has its optimum there; on all the
     drivers that start is the worse one in each case, and the fit from the other reaches the
-    optimum of the fit without a pilot (docs/statistics.md, eighth round). The screen costs one
-    pilot fit (n = 250: 1/64 of a full-size evaluation each) and one full-size evaluation; the
-    chosen start's evaluation is the fit's first. (None, None) when no optimum is inside the
+    optimum of the fit without a pilot (docs/statistics.md, eighth round). The screen costs a
+    second pilot fit (n = 250: each of its evaluations 1/64 of a full-size one) and one
+    full-size evaluation; the chosen start's evaluation is the fit's first. (None, None) when no optimum is inside the
     bounds with Ky positive definite there on all the drivers (the fit then starts as without
     a pilot).
     """

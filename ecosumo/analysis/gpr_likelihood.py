@@ -204,9 +204,11 @@ class FastObjective:
 
     def __call__(self, theta: np.ndarray) -> tuple[float, np.ndarray]:
         found = self.at(theta)
-        if found is not None:  # a point evaluated before (a pilot's optimum screened by
-            self.history.append(found)  # ``gpr._fit_gpr``, then the fit's start): the same
-            return -found.lml, found.gradient.copy()  # numbers, not computed again
+        if found is not None:
+            # evaluated before (``gpr._screened_pilot``'s start, then the fit's first point):
+            # the same numbers, not computed again
+            self.history.append(found)
+            return -found.lml, found.gradient.copy()
         signal_var, noise_var = np.exp(theta[0]), np.exp(theta[-1])
         inv_length = 1.0 / np.broadcast_to(np.exp(theta[1:-1]), (self.x.shape[1],))
         inv_length = np.ascontiguousarray(inv_length)

@@ -43,7 +43,7 @@ GPR_KERNELS = ("isotropic", "ard")
 #: ~560). Smaller scenarios fit as before (a fit there costs little), their tables byte for
 #: byte.
 GPR_WARM_FROM = 500
-#: Drivers of each of the two pilot fits (evenly spaced in driver order, disjoint subsets; the
+#: Drivers of each of the two pilot fits (evenly spaced in driver order, sharing one; the
 #: full fit starts from the one better on all the drivers, ``gpr._screened_pilot``).
 PILOT_DRIVERS = 250
 
