@@ -301,9 +301,10 @@ def fit_gpr(x, y, *, basis: str = "linear", ard: bool = False, n_restarts: int =
         Without ``theta0``: first fit ``pilot`` evenly spaced drivers (O(pilot^3) per
         evaluation: at 250 of 1,000, 1/64 of the cost), on two such subsets (disjoint but
         for the last driver), then start the full fit at the pilot optimum with the higher
-        Eq. (19) on all the drivers, with that pilot's Hessian (as ``hessian``): 10-21
-        full-size evaluations (the screen's two included) instead of 17-31 on paper.toml. A pilot optimum on a bound is not used (with neither inside, the
-        fit starts as without). The same likelihood and bounds, the same maximum to the
+        Eq. (19) on all the drivers, with that pilot's Hessian (as ``hessian``): 11-21
+        full-size evaluations (the screen's included) instead of 17-31 on paper.toml. A pilot
+        optimum on a bound, or where Ky is not positive definite, is not used (with neither
+        usable, the fit starts as without). The same likelihood and bounds, the same maximum to the
         optimiser's tolerance (docs/statistics.md, issue 22); one subset alone could choose
         the basin (:func:`_screened_pilot`).
     blas_threads : int or None
@@ -441,6 +442,12 @@ def _fit_gpr(x, y, *, basis: str, ard: bool, n_restarts: int, seed: int,
     )
 
 
+def _inside(theta: np.ndarray, bounds: np.ndarray) -> bool:
+    """Every log-hyperparameter more than 1e-6 inside its bounds (the tolerance to which
+    L-BFGS-B and ``_preconditioned_lbfgsb`` hold one on a bound)."""
+    return bool(np.all((theta > bounds[:, 0] + 1e-6) & (theta < bounds[:, 1] - 1e-6)))
+
+
 #: The pilot fits' subsets: evenly spaced drivers from the first, and from half a spacing on
 #: (its last spot, past the last driver, clipped to it: with more than twice as many drivers
 #: as the pilot has, the two share that driver only).
@@ -461,19 +468,18 @@ def _screened_pilot(objective, x_arr: np.ndarray, y_arr: np.ndarray, pilot: int,
     drivers that start is the worse one in each case, and the fit from the other reaches the
     optimum of the fit without a pilot (docs/statistics.md, eighth round). The screen costs a
     second pilot fit (n = 250: each of its evaluations 1/64 of a full-size one) and one
-    full-size evaluation; the chosen start's evaluation is the fit's first. (None, None) when no optimum is inside the
-    bounds with Ky positive definite there on all the drivers (the fit then starts as without
-    a pilot).
+    full-size evaluation; the chosen start's evaluation is the fit's first. (None, None) when
+    no optimum is inside the bounds with Ky positive definite there on all the drivers (the
+    fit then starts as without a pilot).
     """
     n = y_arr.size
-    lo, hi = bounds[:, 0] + 1e-6, bounds[:, 1] - 1e-6
     candidates = []
     for shift in PILOT_SHIFTS:
         spots = np.linspace(0, n - 1, pilot) + shift * (n - 1) / (pilot - 1)
         take = np.unique(spots.clip(0, n - 1).round().astype(int))
         fit = _fit_gpr(x_arr[take], y_arr[take], n_restarts=0, **fit_kw)
         theta = fit.kernel.theta
-        if np.all((theta > lo) & (theta < hi)):
+        if _inside(theta, bounds):
             value = objective(theta)[0]
             if objective.at(theta) is not None:  # Ky positive definite there on all drivers
                 candidates.append((value, len(candidates), fit, take))
@@ -664,8 +670,7 @@ def _secant_hessian(history, h0: np.ndarray, theta: np.ndarray, bounds: np.ndarr
     bound (the run then moved in fewer dimensions than the Hessian has), with fewer pairs
     than hyperparameters, or with a result not positive definite or off ``h0`` by more than
     SECANT_TRUST in any direction."""
-    lo, hi = bounds[:, 0], bounds[:, 1]
-    if np.any((theta <= lo + 1e-6) | (theta >= hi - 1e-6)):
+    if not _inside(theta, bounds):
         return None
     h, used = h0.copy(), 0
     for e0, e1 in zip(history, history[1:]):
